@@ -1,0 +1,237 @@
+// fibtree: the command-line front end (solve, list, check, bench).
+// Exit codes: 0 solved / valid, 1 not solved / invalid path, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "bench.hpp"
+#include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "fibtree/scenarios/loader.hpp"
+#include "report.hpp"
+#include "svg.hpp"
+
+namespace {
+
+using namespace fibtree;
+constexpr int kExitBadInput = 2;
+
+int badInput(const std::string& message) {
+  std::cerr << "fibtree: " << message << "\n";
+  return kExitBadInput;
+}
+
+engine::Problem loadScenario(const std::string& name, const std::string& data_dir) {
+  scenarios::LoadOptions options;
+  options.data_dir = data_dir;
+  return scenarios::loadFile(scenarios::resolve(name), options);
+}
+
+struct SolveOptions {
+  std::string scenario;
+  std::string planner = "fibration-rrt";
+  double time_limit_s = 10.0;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  std::string output, svg, data_dir;
+  std::optional<double> range, goal_bias;
+  bool quiet = false;
+};
+
+int runSolve(const SolveOptions& o) {
+  const auto planner = engine::parsePlanner(o.planner);
+  if (!planner) return badInput("--planner: unknown planner '" + o.planner + "'");
+  const engine::Problem problem = loadScenario(o.scenario, o.data_dir);
+  engine::PlannerSettings settings;
+  settings.planner = *planner;
+  settings.time_limit_s = o.time_limit_s;
+  settings.seed = o.seed;
+  settings.threads = o.threads;
+  settings.range = o.range;
+  settings.goal_bias = o.goal_bias;
+  const engine::Result result = engine::solve(problem, settings);
+  if (result.status == engine::Status::InvalidInput) return badInput(problem.source + ": " + result.message);
+  const nlohmann::json json = cli::resultToJson(problem, result, {o.scenario, o.seed, o.threads});
+  if (!o.output.empty()) cli::writeJson(json, o.output);
+  if (!o.svg.empty()) cli::writeSceneSvg(problem, result, o.svg);
+  if (!o.quiet) {
+    std::printf("scenario     %s (%s, %zu robots, %d DoF)\n", o.scenario.c_str(), problem.name.c_str(),
+                problem.robots.size(), problem.space.dof());
+    std::printf("planner      %s (range %.3g, goal bias %.3g, %d thread%s, seed %llu)\n", result.planner.c_str(),
+                result.range, result.goal_bias, o.threads, o.threads == 1 ? "" : "s",
+                static_cast<unsigned long long>(o.seed));
+    std::printf("solved       %s (%s)\n", result.solved() ? "yes" : "no", engine::toString(result.status));
+    std::printf("time         %.3f s\n", result.time_s);
+    std::printf("iterations   %llu (%.0f /s)\n", static_cast<unsigned long long>(result.iterations),
+                result.time_s > 0 ? result.iterations / result.time_s : 0.0);
+    std::printf("vertices     %llu\n", static_cast<unsigned long long>(result.vertices));
+    std::printf("checks       %llu state validity checks\n", static_cast<unsigned long long>(result.collision_checks));
+    std::printf("path         %zu states, length %.3f (%s metric)\n", result.path.size(),
+                json["path_length"].get<double>(),
+                problem.space.metric() == spaces::Metric::LInfinity ? "L-infinity" : "L2");
+    if (!o.output.empty()) std::printf("wrote        %s\n", o.output.c_str());
+    if (!o.svg.empty()) std::printf("wrote        %s\n", o.svg.c_str());
+  }
+  return result.solved() ? 0 : 1;
+}
+
+int runList() {
+  std::printf("%-28s %-8s %-5s %s\n", "scenario", "robots", "DoF", "robot types");
+  for (const auto& entry : scenarios::catalogue()) {
+    try {
+      const engine::Problem p = scenarios::loadFile(entry.path);
+      std::string types;
+      for (const auto& r : p.robots)
+        if (types.find(r.model->typeName()) == std::string::npos) types += (types.empty() ? "" : ", ") + r.model->typeName();
+      std::printf("%-28s %-8zu %-5d %s\n", entry.name.c_str(), p.robots.size(), p.space.dof(), types.c_str());
+    } catch (const std::exception& e) {
+      std::printf("%-28s (does not load: %s)\n", entry.name.c_str(), e.what());
+    }
+  }
+  return 0;
+}
+
+int runCheck(const std::string& scenario, const std::string& result_file, double resolution, const std::string& data_dir) {
+  if (!(resolution > 0) || !std::isfinite(resolution)) return badInput("--resolution: must be a positive number");
+  const engine::Problem problem = loadScenario(scenario, data_dir);
+  std::ifstream in(result_file);
+  if (!in) return badInput(result_file + ": (file): cannot open the result file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    return badInput(result_file + ": (document): not valid JSON: " + e.what());
+  }
+  if (!j.is_object() || !j.contains("path") || !j["path"].is_array())
+    return badInput(result_file + ": path: missing or not a list of configurations");
+  std::vector<std::vector<double>> states;
+  for (std::size_t i = 0; i < j["path"].size(); ++i) {
+    const auto& c = j["path"][i];
+    const std::string field = "path[" + std::to_string(i) + "]";
+    if (!c.is_array()) return badInput(result_file + ": " + field + ": expected a list of numbers");
+    std::vector<double> config;
+    for (const auto& v : c) {
+      if (!v.is_number()) return badInput(result_file + ": " + field + ": expected a list of numbers");
+      config.push_back(v.get<double>());
+    }
+    if (static_cast<int>(config.size()) != problem.space.dof())
+      return badInput(result_file + ": " + field + ": has " + std::to_string(config.size()) + " values, the scenario has " +
+                      std::to_string(problem.space.dof()) + " DoF");
+    states.push_back(problem.space.fromConfig(config));
+  }
+  const engine::PathCheck check = engine::checkPath(problem, states, resolution);
+  if (check.valid) {
+    std::printf("valid: %zu states, every segment checked at %.2g of each robot's extent\n", states.size(), resolution);
+    return 0;
+  }
+  std::printf("invalid: %s\n", check.reason.c_str());
+  if (!check.state.empty()) {
+    std::printf("configuration:");
+    for (double v : problem.space.toConfig(check.state.data())) std::printf(" %.6g", v);
+    std::printf("\n");
+  }
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fibtree: multi-robot motion planning with fibration trees"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "fibtree 0.1.0");
+
+  SolveOptions solve;
+  auto* solve_cmd = app.add_subcommand("solve", "Solve a scenario and report the result");
+  solve_cmd->add_option("scenario", solve.scenario, "Built-in scenario name or YAML file")->required();
+  solve_cmd->add_option("--planner", solve.planner, "fibration-rrt | rrt | ompl-rrt");
+  solve_cmd->add_option("--time-limit", solve.time_limit_s, "Time budget in seconds")->check(CLI::NonNegativeNumber);
+  solve_cmd->add_option("--seed", solve.seed, "Random seed");
+  solve_cmd->add_option("--threads", solve.threads, "Worker threads")->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--range", solve.range, "Extension range (default 0.2 x the space's extent)")->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--goal-bias", solve.goal_bias, "Goal bias")->check(CLI::Range(0.0, 1.0));
+  solve_cmd->add_option("--output", solve.output, "Write the result as JSON");
+  solve_cmd->add_option("--svg", solve.svg, "Write a top-down picture");
+  solve_cmd->add_option("--data-dir", solve.data_dir, "Folder that scenario file names resolve against");
+  solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
+
+  auto* list_cmd = app.add_subcommand("list", "List the built-in scenarios");
+
+  std::string check_scenario, check_result, check_data_dir;
+  double check_resolution = 0.0001;
+  auto* check_cmd = app.add_subcommand("check", "Re-validate the path of a result file from scratch");
+  check_cmd->add_option("scenario", check_scenario, "Built-in scenario name or YAML file")->required();
+  check_cmd->add_option("result", check_result, "Result JSON (only its 'path' key is read)")->required();
+  check_cmd->add_option("--resolution", check_resolution, "Check step as a fraction of each robot's extent");
+  check_cmd->add_option("--data-dir", check_data_dir, "Folder that scenario file names resolve against");
+
+  cli::BenchOptions bench;
+  std::string bench_planners, bench_threads;
+  auto* bench_cmd = app.add_subcommand("bench", "Benchmark planners on scenarios");
+  bench_cmd->add_option("scenarios", bench.scenarios, "Built-in names or YAML files")->required();
+  bench_cmd->add_option("--planners", bench_planners, "Comma-separated planners (default fibration-rrt,rrt,ompl-rrt)");
+  bench_cmd->add_option("--runs", bench.runs, "Runs per planner and scenario")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--time-limit", bench.time_limit_s, "Time budget per run in seconds")->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--threads", bench_threads, "Comma-separated thread counts (default 1)");
+  bench_cmd->add_option("--seed", bench.seed, "Seed of the first run");
+  bench_cmd->add_option("--out", bench.out_dir, "Output folder");
+  bench_cmd->add_option("--data-dir", bench.data_dir, "Folder that scenario file names resolve against");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  try {
+    if (*solve_cmd) return runSolve(solve);
+    if (*list_cmd) return runList();
+    if (*check_cmd) return runCheck(check_scenario, check_result, check_resolution, check_data_dir);
+    if (*bench_cmd) {
+      auto split = [](const std::string& s) {
+        std::vector<std::string> out;
+        std::string item;
+        for (char c : s + ",") {
+          if (c == ',') {
+            if (!item.empty()) out.push_back(item);
+            item.clear();
+          } else {
+            item += c;
+          }
+        }
+        return out;
+      };
+      if (!bench_planners.empty()) bench.planners = split(bench_planners);
+      for (const auto& p : bench.planners)
+        if (!engine::parsePlanner(p)) return badInput("--planners: unknown planner '" + p + "'");
+      if (!bench_threads.empty()) {
+        bench.threads.clear();
+        for (const auto& t : split(bench_threads)) {
+          try {
+            const int n = std::stoi(t);
+            if (n < 1) throw std::invalid_argument(t);
+            bench.threads.push_back(n);
+          } catch (const std::exception&) {
+            return badInput("--threads: '" + t + "' is not a positive integer");
+          }
+        }
+      }
+      return cli::runBench(bench);
+    }
+  } catch (const scenarios::ScenarioError& e) {
+    return badInput(e.what());
+  } catch (const std::exception& e) {
+    std::cerr << "fibtree: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return 0;
+}

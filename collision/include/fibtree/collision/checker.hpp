@@ -1,0 +1,89 @@
+#pragma once
+// State validity and motion validation for a set of robots in a world.
+//
+// Threading: ValidityChecker and MotionValidator are immutable after construction and shared by
+// all threads; every call takes the caller's CollisionContext, which holds all mutable scratch
+// and counters and belongs to exactly one thread at a time.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fibtree/collision/robot.hpp"
+#include "fibtree/collision/world.hpp"
+#include "fibtree/spaces/space.hpp"
+
+namespace fibtree::collision {
+
+/// One robot inside a (possibly multi-robot) state: its model and where its state starts.
+struct RobotPlacement {
+  std::shared_ptr<const RobotModel> model;
+  int state_offset = 0;  ///< storage index of the robot's first coordinate
+};
+
+/// Per-thread scratch and counters. Create one per worker; never share it between threads.
+class CollisionContext {
+ public:
+  CollisionContext();
+  ~CollisionContext();
+  CollisionContext(CollisionContext&&) noexcept;
+  CollisionContext& operator=(CollisionContext&&) noexcept;
+
+  std::uint64_t state_checks = 0;   ///< validity checks performed
+  std::uint64_t motion_checks = 0;  ///< segments checked
+
+ private:
+  friend class ValidityChecker;
+  friend class MotionValidator;
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;  ///< FCL request/result and pose buffers, sized on first use
+};
+
+class ValidityChecker {
+ public:
+  /// `space` is the state space the states live in; robot r's coordinates start at its offset.
+  ValidityChecker(spaces::Space space, std::shared_ptr<const World> world, std::vector<RobotPlacement> robots,
+                  bool check_robot_pairs = true);
+
+  /// Bounds, finite values, each robot against every obstacle, and every pair of robots.
+  bool isValid(const double* state, CollisionContext& ctx) const;
+  /// The first reason a state is invalid, for messages ("robot 1 hits obstacle Wall3").
+  std::string explainInvalid(const double* state) const;
+
+  const spaces::Space& space() const { return space_; }
+  const World& world() const { return *world_; }
+  const std::vector<RobotPlacement>& robots() const { return robots_; }
+
+ private:
+  bool check(const double* state, CollisionContext& ctx, std::string* why) const;
+
+  spaces::Space space_;
+  std::shared_ptr<const World> world_;
+  std::vector<RobotPlacement> robots_;
+  std::vector<std::size_t> first_link_;  ///< index of robot r's first link in the pose scratch
+  std::size_t link_count_ = 0;
+  bool check_robot_pairs_;
+};
+
+/// Checks straight (geodesic) segments at a fixed resolution: the segment is cut so that no
+/// robot moves more than `resolution_fraction` of its own subspace's extent between two checked
+/// states; the end state is checked first, then interior states in bisection order.
+class MotionValidator {
+ public:
+  MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution_fraction = 0.001);
+
+  /// True when every checked state of the segment a -> b is valid; `a` is assumed valid.
+  bool checkMotion(const double* a, const double* b, CollisionContext& ctx) const;
+  /// Number of sub-segments checkMotion cuts a -> b into.
+  int segmentCount(const double* a, const double* b, CollisionContext& ctx) const;
+
+  const ValidityChecker& checker() const { return *checker_; }
+  double resolutionFraction() const { return resolution_fraction_; }
+
+ private:
+  std::shared_ptr<const ValidityChecker> checker_;
+  double resolution_fraction_;
+  std::vector<double> group_resolution_;
+};
+
+}  // namespace fibtree::collision

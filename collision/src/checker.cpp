@@ -1,0 +1,176 @@
+#include "fibtree/collision/checker.hpp"
+
+#include <fcl/narrowphase/collision.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace fibtree::collision {
+
+struct CollisionContext::Scratch {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  std::vector<Eigen::Isometry3d> link_poses;
+  std::vector<Eigen::Vector3d> link_lo, link_hi;   // per-link world bounds
+  std::vector<Eigen::Vector3d> robot_lo, robot_hi;  // per-robot world bounds
+  std::vector<double> interpolated;
+  std::vector<double> displacement;
+};
+
+CollisionContext::CollisionContext() : scratch_(std::make_unique<Scratch>()) {}
+CollisionContext::~CollisionContext() = default;
+CollisionContext::CollisionContext(CollisionContext&&) noexcept = default;
+CollisionContext& CollisionContext::operator=(CollisionContext&&) noexcept = default;
+
+namespace {
+
+inline bool overlaps(const Eigen::Vector3d& alo, const Eigen::Vector3d& ahi, const Eigen::Vector3d& blo,
+                     const Eigen::Vector3d& bhi) {
+  return alo.x() <= bhi.x() && blo.x() <= ahi.x() && alo.y() <= bhi.y() && blo.y() <= ahi.y() &&
+         alo.z() <= bhi.z() && blo.z() <= ahi.z();
+}
+
+inline bool fclCollide(const Geometry& a, const Eigen::Isometry3d& ta, const Geometry& b, const Eigen::Isometry3d& tb,
+                       const fcl::CollisionRequestd& request, fcl::CollisionResultd& result) {
+  result.clear();  // keeps its capacity: no allocation per check
+  return fcl::collide(&a, ta, &b, tb, request, result) > 0;
+}
+
+}  // namespace
+
+ValidityChecker::ValidityChecker(spaces::Space space, std::shared_ptr<const World> world,
+                                 std::vector<RobotPlacement> robots, bool check_robot_pairs)
+    : space_(std::move(space)), world_(std::move(world)), robots_(std::move(robots)),
+      check_robot_pairs_(check_robot_pairs) {
+  if (!world_) throw std::invalid_argument("ValidityChecker: world is null");
+  for (const RobotPlacement& r : robots_) {
+    if (!r.model) throw std::invalid_argument("ValidityChecker: robot model is null");
+    if (r.state_offset < 0 || r.state_offset >= space_.storageSize())
+      throw std::invalid_argument("ValidityChecker: robot state offset outside the state");
+    first_link_.push_back(link_count_);
+    link_count_ += r.model->links().size();
+  }
+}
+
+bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::string* why) const {
+  ++ctx.state_checks;
+  if (!space_.isFinite(state)) {
+    if (why) *why = "state has a non-finite value";
+    return false;
+  }
+  if (!space_.satisfiesBounds(state)) {
+    if (why) *why = "state is out of bounds";
+    return false;
+  }
+  CollisionContext::Scratch& s = *ctx.scratch_;
+  if (s.link_poses.size() != link_count_) {
+    s.link_poses.resize(link_count_);
+    s.link_lo.resize(link_count_);
+    s.link_hi.resize(link_count_);
+    s.robot_lo.resize(robots_.size());
+    s.robot_hi.resize(robots_.size());
+  }
+  const auto& obstacles = world_->obstacles();
+  for (std::size_t r = 0; r < robots_.size(); ++r) {
+    const RobotModel& model = *robots_[r].model;
+    const Eigen::Isometry3d base = model.basePose(state + robots_[r].state_offset);
+    Eigen::Vector3d rlo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d rhi = -rlo;
+    for (std::size_t l = 0; l < model.links().size(); ++l) {
+      const Link& link = model.links()[l];
+      const std::size_t k = first_link_[r] + l;
+      s.link_poses[k] = base * link.offset;
+      if (link.shape.type == Shape::Type::Mesh) {
+        const Eigen::Vector3d c = s.link_poses[k].translation();
+        const double rad = link.shape.boundingRadius();
+        s.link_lo[k] = c.array() - rad;
+        s.link_hi[k] = c.array() + rad;
+      } else {
+        link.shape.worldBounds(s.link_poses[k], s.link_lo[k], s.link_hi[k]);
+      }
+      rlo = rlo.cwiseMin(s.link_lo[k]);
+      rhi = rhi.cwiseMax(s.link_hi[k]);
+      // Robot against the world, link by link, behind an AABB test.
+      for (const Obstacle& o : obstacles) {
+        if (!overlaps(s.link_lo[k], s.link_hi[k], o.aabb_lo, o.aabb_hi)) continue;
+        if (fclCollide(*link.geometry, s.link_poses[k], *o.geometry, o.pose, s.request, s.result)) {
+          if (why) *why = "robot " + std::to_string(r) + " (" + model.typeName() + ") hits obstacle " + o.name;
+          return false;
+        }
+      }
+    }
+    s.robot_lo[r] = rlo;
+    s.robot_hi[r] = rhi;
+  }
+  if (!check_robot_pairs_) return true;
+  for (std::size_t a = 0; a < robots_.size(); ++a) {
+    for (std::size_t b = a + 1; b < robots_.size(); ++b) {
+      if (!overlaps(s.robot_lo[a], s.robot_hi[a], s.robot_lo[b], s.robot_hi[b])) continue;
+      const auto& la = robots_[a].model->links();
+      const auto& lb = robots_[b].model->links();
+      for (std::size_t i = 0; i < la.size(); ++i) {
+        const std::size_t ka = first_link_[a] + i;
+        for (std::size_t j = 0; j < lb.size(); ++j) {
+          const std::size_t kb = first_link_[b] + j;
+          if (!overlaps(s.link_lo[ka], s.link_hi[ka], s.link_lo[kb], s.link_hi[kb])) continue;
+          if (fclCollide(*la[i].geometry, s.link_poses[ka], *lb[j].geometry, s.link_poses[kb], s.request, s.result)) {
+            if (why) *why = "robot " + std::to_string(a) + " hits robot " + std::to_string(b);
+            return false;
+          }
+        }
+      }
+    }
+  }
+  return true;
+}
+
+bool ValidityChecker::isValid(const double* state, CollisionContext& ctx) const { return check(state, ctx, nullptr); }
+
+std::string ValidityChecker::explainInvalid(const double* state) const {
+  CollisionContext ctx;
+  std::string why;
+  if (check(state, ctx, &why)) return {};
+  return why;
+}
+
+MotionValidator::MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution_fraction)
+    : checker_(std::move(checker)), resolution_fraction_(resolution_fraction) {
+  if (!checker_) throw std::invalid_argument("MotionValidator: checker is null");
+  if (!(resolution_fraction_ > 0.0) || !std::isfinite(resolution_fraction_))
+    throw std::invalid_argument("MotionValidator: resolution fraction must be positive and finite");
+  for (double extent : checker_->space().groupExtents())
+    group_resolution_.push_back(std::max(resolution_fraction_ * extent, 1e-12));
+}
+
+int MotionValidator::segmentCount(const double* a, const double* b, CollisionContext& ctx) const {
+  CollisionContext::Scratch& s = *ctx.scratch_;
+  const spaces::Space& space = checker_->space();
+  s.displacement.resize(space.groupCount());
+  space.groupDisplacement(a, b, s.displacement.data());
+  int n = 1;
+  for (std::size_t g = 0; g < group_resolution_.size(); ++g)
+    n = std::max(n, static_cast<int>(std::ceil(s.displacement[g] / group_resolution_[g])));
+  return n;
+}
+
+bool MotionValidator::checkMotion(const double* a, const double* b, CollisionContext& ctx) const {
+  ++ctx.motion_checks;
+  const spaces::Space& space = checker_->space();
+  if (!checker_->isValid(b, ctx)) return false;
+  const int n = segmentCount(a, b, ctx);
+  CollisionContext::Scratch& s = *ctx.scratch_;
+  s.interpolated.resize(space.storageSize());
+  double* q = s.interpolated.data();
+  // Bisection order: every i in (0, n) is odd * 2^k for exactly one k; coarse strides first.
+  int stride = 1;
+  while (stride * 2 < n) stride *= 2;
+  for (; stride >= 1; stride /= 2) {
+    for (int i = stride; i < n; i += 2 * stride) {
+      space.interpolate(a, b, static_cast<double>(i) / n, q);
+      if (!checker_->isValid(q, ctx)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace fibtree::collision

@@ -1,0 +1,63 @@
+#pragma once
+// Exact nearest-neighbour index over a TreeStore, under the space's own metric (L-infinity or L2).
+//
+// Structure (Bentley-Saxe): the published vertices are cut into sealed blocks indexed by immutable
+// kd-trees built with nanoflann, merged like a binary counter, plus a short tail scanned linearly.
+// nanoflann builds the trees; the search is ours, because nanoflann's pruning sums per-axis gaps,
+// which is wrong for the max metric. Our lower bound on the distance to a kd-cell is the max (L-inf)
+// or the root of the sum of squares (L2) of the per-axis gaps over the space's Euclidean axes;
+// rotation axes contribute 0. Both are true lower bounds, so the result is exact, and ties are
+// broken by the smaller vertex id, so it equals a brute-force scan bit for bit.
+//
+// Threading: nearest() may run on any number of threads while other threads call update(); it
+// never takes a lock (it reads an immutable level set through an atomic pointer; retired level
+// sets are freed only when no reader is inside). update() may be called by any writer after
+// TreeStore::add; one of them at a time builds, the others return at once.
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "fibtree/engine/tree_store.hpp"
+#include "fibtree/spaces/space.hpp"
+
+namespace fibtree::engine {
+
+struct NearestIndexSettings {
+  std::size_t tail_capacity = 128;  ///< vertices scanned linearly before they are sealed into a kd-tree
+  std::size_t leaf_size = 12;       ///< kd-tree leaf size
+};
+
+class NearestIndex {
+ public:
+  NearestIndex(spaces::Space space, const TreeStore& store, NearestIndexSettings settings = {});
+  ~NearestIndex();
+  NearestIndex(const NearestIndex&) = delete;
+  NearestIndex& operator=(const NearestIndex&) = delete;
+
+  /// Seals full tail blocks into kd-trees; call after adding vertices to the store.
+  void update();
+
+  /// Exact nearest published vertex to `query`; kNoVertex when the store is empty.
+  VertexId nearest(const double* query, double* distance = nullptr) const;
+
+  std::size_t sealedCount() const;
+  std::size_t levelCount() const;
+
+ private:
+  struct Level;
+  struct LevelSet;
+  void buildOne();
+  void searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const;
+
+  spaces::Space space_;
+  const TreeStore& store_;
+  NearestIndexSettings settings_;
+  std::vector<int> axes_;
+  std::atomic<const LevelSet*> current_;
+  mutable std::atomic<int> readers_{0};
+  std::atomic<bool> building_{false};
+  std::vector<const LevelSet*> retired_;  // touched only by the thread holding building_
+};
+
+}  // namespace fibtree::engine

@@ -1,0 +1,76 @@
+#pragma once
+// The planner front door: settings in, result out.
+//
+//   fibtree::engine::PlannerSettings settings{.planner = PlannerKind::FibrationRrt, .seed = 7};
+//   fibtree::engine::Result result = fibtree::engine::solve(problem, settings);
+//
+// Threading: solve() may be called from several threads at once on the same Problem (each call
+// owns its trees); `stop` may be tripped from any thread to cancel a running solve.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fibtree/engine/problem.hpp"
+#include "fibtree/scheduler/scheduler.hpp"
+#include "fibtree/scheduler/stop_token.hpp"
+
+namespace fibtree::engine {
+
+enum class PlannerKind {
+  FibrationRrt,  ///< Fibration-RRT over the problem's fibration tree (root only: PlanNode alone)
+  Rrt,           ///< the bare RRT extend loop on the root space
+  OmplRrt,       ///< OMPL's RRT on the same space, checker, metric and resolution
+};
+
+enum class Status { Exact, Approximate, Timeout, Cancelled, InvalidInput, VertexLimit };
+
+struct PlannerSettings {
+  PlannerKind planner = PlannerKind::FibrationRrt;
+  double time_limit_s = 10.0;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  std::optional<double> range;  ///< default: 0.2 x the space's largest extent (or the scenario's)
+  std::optional<double> goal_bias;  ///< default 0.05 (or the scenario's)
+  double motion_resolution_fraction = 0.001;  ///< of each robot's largest extent
+  std::size_t max_vertices = std::size_t{1} << 22;
+  std::uint64_t iterations_per_quantum = 64;  ///< RRT iterations per scheduler quantum
+  scheduler::Selector selector = scheduler::Selector::Exponential;
+  bool use_scenario_overrides = true;  ///< apply the scenario's planner_settings (range, goal bias)
+};
+
+struct NodeStats {
+  int dimension = 0;
+  std::uint64_t vertices = 0;
+  std::uint64_t iterations = 0;
+  double first_solution_s = -1.0;  ///< -1: not solved
+};
+
+struct Result {
+  std::string planner;
+  Status status = Status::Timeout;
+  std::vector<std::vector<double>> path;  ///< root states (storage layout), start first
+  double time_s = 0.0;
+  std::uint64_t iterations = 0;
+  std::uint64_t vertices = 0;
+  std::uint64_t collision_checks = 0;
+  double goal_distance = 0.0;  ///< distance of the path's end to the goal (approximate results)
+  double range = 0.0;
+  double goal_bias = 0.0;
+  std::vector<NodeStats> nodes;
+  std::string message;  ///< why the input was invalid, if it was
+
+  bool solved() const { return status == Status::Exact; }
+};
+
+const char* toString(Status status);
+const char* toString(PlannerKind planner);
+/// Parses "fibration-rrt", "rrt", "ompl-rrt"; std::nullopt for anything else.
+std::optional<PlannerKind> parsePlanner(const std::string& name);
+std::vector<std::string> plannerNames();
+
+/// Solves the problem. `stop` (optional) lets the caller cancel; the time limit applies as well.
+/// Never throws for bad input: the result then has status InvalidInput and a message.
+Result solve(const Problem& problem, const PlannerSettings& settings, scheduler::StopToken* stop = nullptr);
+
+}  // namespace fibtree::engine

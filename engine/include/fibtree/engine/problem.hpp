@@ -1,0 +1,48 @@
+#pragma once
+// A planning problem as a value: root space, robots, world, start and goal, and the planner
+// settings a scenario asked for. Threading: immutable once built; shared by all threads.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fibtree/collision/checker.hpp"
+#include "fibtree/collision/robot.hpp"
+#include "fibtree/collision/world.hpp"
+#include "fibtree/spaces/space.hpp"
+
+namespace fibtree::engine {
+
+struct RobotInstance {
+  std::string name;  ///< the scenario's key for the robot (e.g. "Robot1")
+  std::shared_ptr<const collision::RobotModel> model;
+  int state_offset = 0;  ///< where its coordinates start in the root state
+  int config_offset = 0; ///< where its numbers start in a root configuration
+};
+
+/// What a scenario file may set for the planner (its planner_settings); unset fields keep defaults.
+struct ScenarioPlannerOverrides {
+  std::optional<double> range;
+  std::optional<double> goal_bias;
+};
+
+struct Problem {
+  std::string name;
+  std::string source;  ///< file it came from, for messages
+  spaces::Space space;  ///< root space; group r is robot r
+  std::shared_ptr<const collision::World> world;
+  std::vector<RobotInstance> robots;
+  std::vector<double> start;  ///< root state (storage layout)
+  std::vector<double> goal;   ///< root state (storage layout)
+  double goal_threshold = 0.0;  ///< goal region: ball of this radius in the space's metric (0: exact)
+  /// planner_settings of the scenario, by fibtree planner name ("fibration-rrt", "rrt", ...).
+  std::map<std::string, ScenarioPlannerOverrides> planner_overrides;
+
+  /// The validity checker for the root space (all robots, pairwise contacts on).
+  std::shared_ptr<const collision::ValidityChecker> makeChecker() const;
+  /// Throws std::invalid_argument naming the first broken contract (sizes, finiteness, bounds).
+  void validate() const;
+};
+
+}  // namespace fibtree::engine

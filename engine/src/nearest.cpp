@@ -1,0 +1,219 @@
+#include "fibtree/engine/nearest.hpp"
+
+#include <nanoflann.hpp>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace fibtree::engine {
+namespace {
+
+constexpr int kMaxAxes = 256;
+
+// nanoflann dataset view of one sealed block: point i is vertex begin + i, seen on the Euclidean axes.
+struct BlockView {
+  const TreeStore* store;
+  std::size_t begin, count;
+  const int* axes;
+  std::size_t kdtree_get_point_count() const { return count; }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return store->state(static_cast<VertexId>(begin + i))[axes[dim]];
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+// The metric type only matters to nanoflann's own search, which we never call; we use its build.
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, BlockView>, BlockView, -1,
+                                                   std::uint32_t>;
+using KdNode = KdTree::Node;
+
+}  // namespace
+
+struct NearestIndex::Level {
+  BlockView view;
+  std::unique_ptr<KdTree> tree;  // null when the space has no Euclidean axis (scanned linearly)
+};
+
+struct NearestIndex::LevelSet {
+  std::vector<std::shared_ptr<const Level>> levels;  // oldest (largest) first
+  std::size_t sealed = 0;                             // levels cover ids [0, sealed)
+};
+
+NearestIndex::NearestIndex(spaces::Space space, const TreeStore& store, NearestIndexSettings settings)
+    : space_(std::move(space)), store_(store), settings_(settings), axes_(space_.euclideanAxes()),
+      current_(new LevelSet) {
+  if (space_.storageSize() != store_.stateSize())
+    throw std::invalid_argument("NearestIndex: space and tree store disagree on the state size");
+  if (static_cast<int>(axes_.size()) > kMaxAxes) throw std::invalid_argument("NearestIndex: too many axes");
+  if (settings_.tail_capacity < 1 || settings_.leaf_size < 1)
+    throw std::invalid_argument("NearestIndex: tail capacity and leaf size must be >= 1");
+}
+
+NearestIndex::~NearestIndex() {
+  for (const LevelSet* s : retired_) delete s;
+  delete current_.load();
+}
+
+std::size_t NearestIndex::sealedCount() const {
+  readers_.fetch_add(1, std::memory_order_seq_cst);
+  const std::size_t n = current_.load(std::memory_order_seq_cst)->sealed;
+  readers_.fetch_sub(1, std::memory_order_release);
+  return n;
+}
+
+std::size_t NearestIndex::levelCount() const {
+  readers_.fetch_add(1, std::memory_order_seq_cst);
+  const std::size_t n = current_.load(std::memory_order_seq_cst)->levels.size();
+  readers_.fetch_sub(1, std::memory_order_release);
+  return n;
+}
+
+void NearestIndex::update() {
+  for (;;) {
+    // Only the builder replaces current_, and the builder is us or someone who will re-check.
+    if (store_.size() < sealedCount() + settings_.tail_capacity) return;
+    bool expected = false;
+    if (!building_.compare_exchange_strong(expected, true, std::memory_order_acq_rel)) return;
+    while (store_.size() >= current_.load(std::memory_order_relaxed)->sealed + settings_.tail_capacity) buildOne();
+    building_.store(false, std::memory_order_release);
+  }
+}
+
+void NearestIndex::buildOne() {
+  const LevelSet* old = current_.load(std::memory_order_relaxed);
+  auto next = std::make_unique<LevelSet>();
+  next->levels = old->levels;
+  next->sealed = old->sealed + settings_.tail_capacity;
+  // Binary counter: absorb every newer level not larger than the block being built.
+  std::size_t begin = old->sealed, count = settings_.tail_capacity;
+  while (!next->levels.empty() && next->levels.back()->view.count <= count) {
+    begin = next->levels.back()->view.begin;
+    count += next->levels.back()->view.count;
+    next->levels.pop_back();
+  }
+  auto level = std::make_shared<Level>();
+  level->view = BlockView{&store_, begin, count, axes_.data()};
+  if (!axes_.empty()) {
+    level->tree = std::make_unique<KdTree>(static_cast<int>(axes_.size()), level->view,
+                                           nanoflann::KDTreeSingleIndexAdaptorParams(settings_.leaf_size));
+  }
+  next->levels.push_back(std::move(level));
+  current_.exchange(next.release(), std::memory_order_seq_cst);
+  retired_.push_back(old);
+  if (readers_.load(std::memory_order_seq_cst) == 0) {
+    for (const LevelSet* s : retired_) delete s;
+    retired_.clear();
+  }
+}
+
+namespace {
+
+struct Search {
+  const spaces::Space& space;
+  const TreeStore& store;
+  const BlockView& view;
+  const KdTree& tree;
+  const int* axes;
+  const double* query;
+  bool linf;
+  double& best;
+  VertexId& best_id;
+  double gaps[kMaxAxes];
+
+  // `bound` is the lower bound in metric units (L-inf) or squared units (L2).
+  bool worthVisiting(double bound) const {
+    return linf ? bound <= best : bound <= best * best * (1.0 + 1e-12);
+  }
+
+  void visit(const KdNode* node, double bound) {
+    if (!node->child1 && !node->child2) {
+      for (auto i = node->node_type.lr.left; i < node->node_type.lr.right; ++i) {
+        const auto id = static_cast<VertexId>(view.begin + tree.vAcc[i]);
+        const double d = space.distance(query, store.state(id));
+        if (d < best || (d == best && id < best_id)) {
+          best = d;
+          best_id = id;
+        }
+      }
+      return;
+    }
+    const int a = node->node_type.sub.divfeat;
+    const double value = query[axes[a]];
+    const double below = value - node->node_type.sub.divlow;   // > 0: right of the left cell
+    const double above = node->node_type.sub.divhigh - value;  // > 0: left of the right cell
+    const KdNode* nearer;
+    const KdNode* farther;
+    double cut;
+    if (below + (-above) < 0) {  // closer to the left cell
+      nearer = node->child1;
+      farther = node->child2;
+      cut = above;
+    } else {
+      nearer = node->child2;
+      farther = node->child1;
+      cut = below;
+    }
+    visit(nearer, bound);
+    const double old_gap = gaps[a];
+    const double gap = std::max(old_gap, cut);
+    const double far_bound = linf ? std::max(bound, gap) : bound - old_gap * old_gap + gap * gap;
+    if (!worthVisiting(far_bound)) return;
+    gaps[a] = gap;
+    visit(farther, far_bound);
+    gaps[a] = old_gap;
+  }
+};
+
+}  // namespace
+
+void NearestIndex::searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const {
+  if (!level.tree || !level.tree->root_node) {
+    for (std::size_t i = 0; i < level.view.count; ++i) {
+      const auto id = static_cast<VertexId>(level.view.begin + i);
+      const double d = space_.distance(query, store_.state(id));
+      if (d < best || (d == best && id < best_id)) {
+        best = d;
+        best_id = id;
+      }
+    }
+    return;
+  }
+  Search s{space_, store_, level.view, *level.tree, axes_.data(), query, space_.metric() == spaces::Metric::LInfinity,
+           best, best_id, {}};
+  double bound = 0.0;
+  const auto& box = level.tree->root_bbox;
+  for (std::size_t a = 0; a < axes_.size(); ++a) {
+    const double v = query[axes_[a]];
+    const double g = std::max({0.0, box[a].low - v, v - box[a].high});
+    s.gaps[a] = g;
+    bound = s.linf ? std::max(bound, g) : bound + g * g;
+  }
+  if (!s.worthVisiting(bound)) return;
+  s.visit(level.tree->root_node, bound);
+}
+
+VertexId NearestIndex::nearest(const double* query, double* distance) const {
+  double best = std::numeric_limits<double>::infinity();
+  VertexId best_id = kNoVertex;
+  readers_.fetch_add(1, std::memory_order_seq_cst);
+  const LevelSet* set = current_.load(std::memory_order_seq_cst);
+  for (const auto& level : set->levels) searchLevel(*level, query, best, best_id);
+  const std::size_t published = store_.size();
+  for (std::size_t i = set->sealed; i < published; ++i) {
+    const auto id = static_cast<VertexId>(i);
+    const double d = space_.distance(query, store_.state(id));
+    if (d < best || (d == best && id < best_id)) {
+      best = d;
+      best_id = id;
+    }
+  }
+  readers_.fetch_sub(1, std::memory_order_release);
+  if (distance) *distance = best;
+  return best_id;
+}
+
+}  // namespace fibtree::engine

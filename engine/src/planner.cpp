@@ -1,0 +1,170 @@
+#include "fibtree/engine/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "node_planner.hpp"
+#include "ompl_bridge.hpp"
+
+namespace fibtree::engine {
+
+const char* toString(Status status) {
+  switch (status) {
+    case Status::Exact: return "exact";
+    case Status::Approximate: return "approximate";
+    case Status::Timeout: return "timeout";
+    case Status::Cancelled: return "cancelled";
+    case Status::InvalidInput: return "invalid-input";
+    case Status::VertexLimit: return "vertex-limit";
+  }
+  return "unknown";
+}
+
+const char* toString(PlannerKind planner) {
+  switch (planner) {
+    case PlannerKind::FibrationRrt: return "fibration-rrt";
+    case PlannerKind::Rrt: return "rrt";
+    case PlannerKind::OmplRrt: return "ompl-rrt";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> plannerNames() { return {"fibration-rrt", "rrt", "ompl-rrt"}; }
+
+std::optional<PlannerKind> parsePlanner(const std::string& name) {
+  for (PlannerKind k : {PlannerKind::FibrationRrt, PlannerKind::Rrt, PlannerKind::OmplRrt})
+    if (name == toString(k)) return k;
+  return std::nullopt;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void checkSettings(const PlannerSettings& s) {
+  if (!(s.time_limit_s >= 0.0)) throw std::invalid_argument("time limit must be >= 0");
+  if (s.threads < 1) throw std::invalid_argument("threads must be >= 1");
+  if (s.range && (!(*s.range > 0.0) || !std::isfinite(*s.range))) throw std::invalid_argument("range must be > 0");
+  if (s.goal_bias && !(*s.goal_bias >= 0.0 && *s.goal_bias <= 1.0))
+    throw std::invalid_argument("goal bias must be in [0, 1]");
+  if (!(s.motion_resolution_fraction > 0.0) || !std::isfinite(s.motion_resolution_fraction))
+    throw std::invalid_argument("motion resolution must be > 0");
+  if (s.max_vertices < 1) throw std::invalid_argument("max vertices must be >= 1");
+  if (s.iterations_per_quantum < 1) throw std::invalid_argument("iterations per quantum must be >= 1");
+}
+
+Status stopStatus(scheduler::StopReason reason) {
+  switch (reason) {
+    case scheduler::StopReason::Cancelled: return Status::Cancelled;
+    case scheduler::StopReason::VertexLimit: return Status::VertexLimit;
+    default: return Status::Timeout;
+  }
+}
+
+// Fills status and path of an unsolved run: approximate when the tree got closer to the goal.
+void finishUnsolved(const NodePlanner& node, const Problem& problem, scheduler::StopReason reason, Result& result) {
+  result.status = stopStatus(reason);
+  result.goal_distance = node.pathGoalDistance();
+  const double start_distance = problem.space.distance(problem.start.data(), problem.goal.data());
+  if (result.status == Status::Timeout && result.goal_distance < start_distance) {
+    result.status = Status::Approximate;
+    result.path = node.path();
+  }
+}
+
+void runRrt(NodePlanner& node, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result) {
+  // The bare extend loop: one thread, one stream, no scheduler.
+  spaces::Rng rng(spaces::streamSeed(settings.seed, 0, 0));
+  collision::CollisionContext ctx;
+  ExtendScratch scratch;
+  scratch.fit(node.space().storageSize());
+  while (!node.solved() && !stop.stopRequested()) node.expand(settings.iterations_per_quantum, rng, ctx, scratch, stop);
+  result.collision_checks = ctx.state_checks;
+}
+
+void runFibrationRrt(NodePlanner& node, const PlannerSettings& settings, scheduler::StopToken& stop,
+                     Result& result) {
+  // Root-only fibration tree: the scheduler drives quanta of PlanNode on one node.
+  scheduler::Scheduler sched({scheduler::WorkItem{-1, node.space().dof()}}, settings.selector);
+  std::vector<collision::CollisionContext> contexts(settings.threads);
+  std::vector<ExtendScratch> scratch(settings.threads);
+  for (auto& s : scratch) s.fit(node.space().storageSize());
+  const auto t0 = Clock::now();
+  double first_solution_s = -1.0;
+  sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
+    spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
+    node.expand(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop);
+    sched.setVertexCount(id, node.vertices());
+    if (node.solved() && sched.markSolved(id)) {
+      first_solution_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (id == sched.root()) stop.requestStop(scheduler::StopReason::Solved);
+    }
+  });
+  for (const auto& c : contexts) result.collision_checks += c.state_checks;
+  result.nodes.push_back({node.space().dof(), node.vertices(), node.iterations(), first_solution_s});
+}
+
+}  // namespace
+
+Result solve(const Problem& problem, const PlannerSettings& settings, scheduler::StopToken* external_stop) {
+  const auto t0 = Clock::now();
+  Result result;
+  result.planner = toString(settings.planner);
+  scheduler::StopToken own_stop;
+  scheduler::StopToken& stop = external_stop ? *external_stop : own_stop;
+  try {
+    checkSettings(settings);
+    problem.validate();
+  } catch (const std::exception& e) {
+    result.status = Status::InvalidInput;
+    result.message = e.what();
+    return result;
+  }
+  // The time limit covers the whole call, set-up included.
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                  std::min(settings.time_limit_s, 1e9)));
+  if (deadline < stop.deadline()) stop.setDeadline(deadline);
+
+  auto checker = problem.makeChecker();
+  auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
+  for (const auto* which : {&problem.start, &problem.goal}) {
+    const std::string why = checker->explainInvalid(which->data());
+    if (!why.empty()) {
+      result.status = Status::InvalidInput;
+      result.message = std::string(which == &problem.start ? "start" : "goal") + " is invalid: " + why;
+      return result;
+    }
+  }
+  // Precedence: explicit settings, then the scenario's planner_settings, then the paper's defaults.
+  ScenarioPlannerOverrides scenario;
+  if (settings.use_scenario_overrides) {
+    const auto it = problem.planner_overrides.find(result.planner);
+    if (it != problem.planner_overrides.end()) scenario = it->second;
+  }
+  result.range = settings.range.value_or(scenario.range.value_or(0.2 * problem.space.maxExtent()));
+  result.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(0.05));
+  if (settings.planner == PlannerKind::OmplRrt) {
+    detail::solveWithOmplRrt(problem, settings, result.range, result.goal_bias, motion, stop, result);
+  } else {
+    NodePlanner node(NodeSetup{motion, problem.start, problem.goal, problem.goal_threshold, result.range,
+                               result.goal_bias, settings.max_vertices});
+    if (settings.planner == PlannerKind::Rrt)
+      runRrt(node, settings, stop, result);
+    else
+      runFibrationRrt(node, settings, stop, result);
+    result.iterations = node.iterations();
+    result.vertices = node.vertices();
+    if (node.solved()) {
+      result.status = Status::Exact;
+      result.path = node.path();
+      result.goal_distance = node.pathGoalDistance();
+    } else {
+      finishUnsolved(node, problem, stop.reason(), result);
+    }
+  }
+  result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace fibtree::engine

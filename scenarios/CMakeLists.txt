@@ -1,0 +1,5 @@
+add_library(fibtree_scenarios src/loader.cpp src/catalogue.cpp)
+add_library(fibtree::scenarios ALIAS fibtree_scenarios)
+target_include_directories(fibtree_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(fibtree_scenarios PRIVATE FIBTREE_SCENARIO_DIR="${FIBTREE_SCENARIO_DIR}")
+target_link_libraries(fibtree_scenarios PUBLIC fibtree::engine PRIVATE yaml-cpp fibtree_options)

@@ -1,0 +1,349 @@
+#include "fibtree/scenarios/loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+namespace fibtree::scenarios {
+
+ScenarioError::ScenarioError(std::string file, std::string field, const std::string& message)
+    : std::runtime_error(file + ": " + field + ": " + message), file_(std::move(file)), field_(std::move(field)) {}
+
+namespace {
+
+namespace fs = std::filesystem;
+using engine::Problem;
+
+// Reads fields of one YAML map and names them in errors as "<path>.<key>".
+class Reader {
+ public:
+  Reader(const std::string& file, YAML::Node node, std::string path)
+      : file_(file), node_(std::move(node)), path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    throw ScenarioError(file_, field(key), message);
+  }
+  std::string field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  bool has(const std::string& key) const { return node_.IsMap() && node_[key] && !node_[key].IsNull(); }
+  YAML::Node node() const { return node_; }
+  Reader child(const std::string& key) const { return Reader(file_, node_[key], field(key)); }
+  const std::string& file() const { return file_; }
+
+  std::string text(const std::string& key) const {
+    if (!has(key)) fail(key, "missing required field");
+    if (!node_[key].IsScalar()) fail(key, "expected a string");
+    return node_[key].as<std::string>();
+  }
+  double number(const std::string& key) const {
+    if (!has(key)) fail(key, "missing required field");
+    return toNumber(node_[key], key);
+  }
+  double number(const std::string& key, double fallback) const { return has(key) ? number(key) : fallback; }
+  bool flag(const std::string& key, bool fallback) const {
+    if (!has(key)) return fallback;
+    try {
+      return node_[key].as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key, "expected true or false");
+    }
+  }
+  std::vector<double> numbers(const std::string& key, std::size_t expected = 0) const {
+    if (!has(key)) fail(key, "missing required field");
+    const YAML::Node list = node_[key];
+    if (!list.IsSequence()) fail(key, "expected a list of numbers");
+    std::vector<double> values;
+    for (std::size_t i = 0; i < list.size(); ++i) values.push_back(toNumber(list[i], key + "[" + std::to_string(i) + "]"));
+    if (expected && values.size() != expected)
+      fail(key, "expected " + std::to_string(expected) + " numbers, got " + std::to_string(values.size()));
+    return values;
+  }
+  std::vector<std::string> strings(const std::string& key) const {
+    if (!has(key)) fail(key, "missing required field");
+    const YAML::Node list = node_[key];
+    if (!list.IsSequence()) fail(key, "expected a list of names");
+    std::vector<std::string> values;
+    for (const auto& item : list) {
+      if (!item.IsScalar()) fail(key, "expected a list of names");
+      values.push_back(item.as<std::string>());
+    }
+    return values;
+  }
+
+ private:
+  double toNumber(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(key, "expected a number");
+    try {
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) fail(key, "expected a finite number");
+      return v;
+    } catch (const YAML::Exception&) {
+      fail(key, "expected a number, got '" + n.as<std::string>() + "'");
+    }
+  }
+
+  const std::string& file_;
+  YAML::Node node_;
+  std::string path_;
+};
+
+Eigen::Vector3d vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
+
+Eigen::Isometry3d translation(const Eigen::Vector3d& t) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = t;
+  return pose;
+}
+
+void loadObstacles(const Reader& root, collision::World& world) {
+  if (!root.has("obstacles")) return;  // the original requires the key but allows it empty
+  const YAML::Node obstacles = root.node()["obstacles"];
+  if (!obstacles.IsMap()) root.fail("obstacles", "expected a map of obstacles");
+  // Iterate rather than look up: yaml-cpp keeps duplicate keys, and the original builds them all.
+  for (auto it = obstacles.begin(); it != obstacles.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const Reader o(root.file(), it->second, "obstacles." + key);
+    if (!it->second.IsMap()) o.fail("", "expected a map");
+    const std::string type = o.text("type");
+    const std::string name = o.has("name") ? o.text("name") : key;
+    if (type == "floor") {
+      world.addFloor(name, o.number("height", 0.0), o.number("width", 3.0));
+    } else if (type == "box") {
+      const auto size = o.numbers("size", 3);
+      for (double s : size)
+        if (!(s > 0)) o.fail("size", "box sizes must be > 0");
+      world.add(name, collision::Shape::box(vec3(size)), translation(vec3(o.numbers("position", 3))));
+    } else if (type == "cylinder") {
+      const auto size = o.numbers("size", 2);
+      if (!(size[0] > 0 && size[1] > 0)) o.fail("size", "cylinder radius and height must be > 0");
+      world.add(name, collision::Shape::cylinder(size[0], size[1]), translation(vec3(o.numbers("position", 3))));
+    } else if (type == "urdf" || type == "robot") {
+      o.fail("type", "obstacle type '" + type + "' needs URDF/mesh support, which this build does not have yet");
+    } else {
+      o.fail("type", "unknown obstacle type '" + type + "' (known: floor, box, cylinder, urdf, robot)");
+    }
+  }
+}
+
+struct AtomicRobot {
+  std::string key;
+  std::shared_ptr<const collision::RobotModel> model;
+  spaces::Space space;  // group 0
+};
+
+struct RobotEntry {
+  std::string key;
+  bool composite = false;
+  bool root = false;
+  std::vector<std::string> members;
+  AtomicRobot atomic;
+};
+
+AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std::string& type) {
+  std::shared_ptr<collision::RobotModel> model;
+  if (type == "DiskRobot") {
+    const double radius = r.number("radius", 1.0), height = r.number("height", 0.3);
+    if (!(radius > 0)) r.fail("radius", "must be > 0");
+    if (!(height > 0)) r.fail("height", "must be > 0");
+    model = std::make_shared<collision::RobotModel>(collision::makeDiskRobot(radius, height));
+  } else if (type == "SphereRobot") {
+    const double radius = r.number("radius", 0.01);
+    if (!(radius > 0)) r.fail("radius", "must be > 0");
+    model = std::make_shared<collision::RobotModel>(collision::makeSphereRobot(radius));
+  } else if (type == "CubeRobot") {
+    const auto size = r.has("size") ? r.numbers("size", 3) : std::vector<double>{1, 1, 1};
+    for (double s : size)
+      if (!(s > 0)) r.fail("size", "cube sizes must be > 0");
+    model = std::make_shared<collision::RobotModel>(collision::makeCubeRobot(vec3(size)));
+  } else {
+    r.fail("name", "unknown robot type '" + type + "' (this build knows DiskRobot, SphereRobot, CubeRobot, MultiRobot)");
+  }
+  const int dims = model->translationDims();
+  const auto lower = r.numbers("lower_limits", dims);
+  const auto upper = r.numbers("upper_limits", dims);
+  for (int i = 0; i < dims; ++i)
+    if (!(lower[i] < upper[i])) r.fail("upper_limits", "each upper limit must exceed its lower limit");
+  AtomicRobot robot{key, model, model->makeSpace(lower, upper, 0)};
+  return robot;
+}
+
+std::map<std::string, RobotEntry> loadRobots(const Reader& root) {
+  if (!root.has("robots")) root.fail("robots", "missing required field");
+  const YAML::Node robots = root.node()["robots"];
+  if (!robots.IsMap() || robots.size() == 0) root.fail("robots", "expected a non-empty map of robots");
+  std::map<std::string, RobotEntry> entries;
+  for (auto it = robots.begin(); it != robots.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const Reader r(root.file(), it->second, "robots." + key);
+    if (!it->second.IsMap()) r.fail("", "expected a map");
+    RobotEntry e;
+    e.key = key;
+    e.root = r.flag("root", false);
+    const std::string type = r.text("name");
+    if (type == "MultiRobot") {
+      e.composite = true;
+      e.members = r.strings("robots");
+      if (e.members.empty()) r.fail("robots", "a MultiRobot needs at least one robot");
+    } else {
+      e.atomic = buildAtomicRobot(r, key, type);
+    }
+    entries[key] = std::move(e);
+  }
+  return entries;
+}
+
+// Flattens the root robot into atomic robots in nesting order (the original's config layout).
+std::vector<const RobotEntry*> flattenRoot(const Reader& root, const std::map<std::string, RobotEntry>& entries) {
+  const RobotEntry* top = nullptr;
+  for (const auto& [key, e] : entries) {
+    if (!e.root) continue;
+    if (top) root.fail("robots." + key + ".root", "more than one robot is marked root (also " + top->key + ")");
+    top = &e;
+  }
+  if (!top) root.fail("robots", "no robot is marked 'root: True'");
+  std::vector<const RobotEntry*> flat;
+  std::set<std::string> on_path, used;
+  std::function<void(const RobotEntry&)> visit = [&](const RobotEntry& e) {
+    if (!e.composite) {
+      if (!used.insert(e.key).second) root.fail("robots." + e.key, "robot appears twice under the root");
+      flat.push_back(&e);
+      return;
+    }
+    if (!on_path.insert(e.key).second) root.fail("robots." + e.key + ".robots", "composite robots form a cycle");
+    for (const std::string& m : e.members) {
+      const auto it = entries.find(m);
+      if (it == entries.end()) root.fail("robots." + e.key + ".robots", "unknown robot '" + m + "'");
+      visit(it->second);
+    }
+    on_path.erase(e.key);
+  };
+  visit(*top);
+  return flat;
+}
+
+std::vector<double> readJointConfig(const Reader& problem, const std::string& which, const Problem& p) {
+  const Reader r = problem.child(which);
+  if (!problem.has(which)) problem.fail(which, "missing required field");
+  const std::string type = r.has("type") ? r.text("type") : "joint";
+  if (type != "joint") r.fail("type", "'" + type + "' " + which + "s need task-space support, which this build does not have yet");
+  const auto config = r.numbers("config");
+  if (static_cast<int>(config.size()) != p.space.dof())
+    r.fail("config", "has " + std::to_string(config.size()) + " values, the root robot has " +
+                         std::to_string(p.space.dof()) + " DoF");
+  std::vector<double> state = p.space.fromConfig(config);
+  if (!p.space.satisfiesBounds(state.data())) {
+    // Name the first coordinate out of bounds.
+    for (int i = 0; i < p.space.storageSize(); ++i)
+      if (state[i] < p.space.lowerBound(i) || state[i] > p.space.upperBound(i))
+        r.fail("config", "value " + std::to_string(i) + " (" + std::to_string(state[i]) + ") is outside the bounds [" +
+                             std::to_string(p.space.lowerBound(i)) + ", " + std::to_string(p.space.upperBound(i)) + "]");
+    r.fail("config", "is outside the bounds");
+  }
+  return state;
+}
+
+void loadPlannerSettings(const Reader& root, Problem& problem) {
+  if (!root.has("planner_settings")) return;
+  const YAML::Node settings = root.node()["planner_settings"];
+  if (!settings.IsMap()) root.fail("planner_settings", "expected a map of planner names");
+  for (auto it = settings.begin(); it != settings.end(); ++it) {
+    const std::string name = it->first.as<std::string>();
+    const Reader r(root.file(), it->second, "planner_settings." + name);
+    engine::ScenarioPlannerOverrides o;
+    if (r.has("range")) {
+      o.range = r.number("range");
+      if (!(*o.range > 0)) r.fail("range", "must be > 0");
+    }
+    if (r.has("goal_bias")) {
+      o.goal_bias = r.number("goal_bias");
+      if (!(*o.goal_bias >= 0 && *o.goal_bias <= 1)) r.fail("goal_bias", "must be in [0, 1]");
+    }
+    // The original's names: FibrationRrt* is Fibration-RRT, RRT is the flat RRT (ours and OMPL's).
+    if (name.rfind("FibrationRrt", 0) == 0) {
+      problem.planner_overrides["fibration-rrt"] = o;
+    } else if (name == "RRT") {
+      problem.planner_overrides["rrt"] = o;
+      problem.planner_overrides["ompl-rrt"] = o;
+    } else {
+      problem.planner_overrides[name] = o;  // our own names ("rrt", ...) or ignored
+    }
+  }
+}
+
+Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptions& options) {
+  (void)options;
+  const Reader root(file, doc, "");
+  if (!doc.IsMap()) throw ScenarioError(file, "(document)", "expected a YAML map with robots, obstacles and problem");
+  Problem p;
+  p.source = file;
+  p.name = root.has("name") ? root.text("name") : fs::path(file).stem().string();
+
+  auto world = std::make_shared<collision::World>();
+  loadObstacles(root, *world);
+  p.world = world;
+
+  const auto entries = loadRobots(root);
+  const auto flat = flattenRoot(root, entries);
+  int config_offset = 0;
+  for (std::size_t g = 0; g < flat.size(); ++g) {
+    const AtomicRobot& a = flat[g]->atomic;
+    engine::RobotInstance inst{a.key, a.model, p.space.storageSize(), config_offset};
+    p.space.append(a.space, static_cast<int>(g));
+    config_offset += a.space.dof();
+    p.robots.push_back(inst);
+  }
+
+  if (!root.has("problem")) root.fail("problem", "missing required field");
+  const Reader problem = root.child("problem");
+  p.start = readJointConfig(problem, "start", p);
+  p.goal = readJointConfig(problem, "goal", p);
+  const Reader goal = problem.child("goal");
+  p.goal_threshold = goal.number("threshold", 0.0);
+  if (!(p.goal_threshold >= 0)) goal.fail("threshold", "must be >= 0");
+  loadPlannerSettings(root, p);
+
+  // Start and goal must be valid states: name the field and what is wrong.
+  const auto checker = p.makeChecker();
+  for (const char* which : {"start", "goal"}) {
+    const auto& state = std::string(which) == "start" ? p.start : p.goal;
+    const std::string why = checker->explainInvalid(state.data());
+    if (!why.empty()) problem.child(which).fail("config", why);
+  }
+  return p;
+}
+
+}  // namespace
+
+Problem loadText(const std::string& yaml, const std::string& source, const LoadOptions& options) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
+  }
+  try {
+    return loadNode(doc, source, options);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, "line " + std::to_string(e.mark.line + 1), e.msg);
+  } catch (const spaces::SpaceError& e) {
+    throw ScenarioError(source, "robots", e.what());
+  }
+}
+
+Problem loadFile(const std::string& path, const LoadOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path, "(file)", "cannot open the scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  LoadOptions resolved = options;
+  if (resolved.data_dir.empty()) resolved.data_dir = fs::absolute(fs::path(path)).parent_path().parent_path().string();
+  return loadText(text.str(), path, resolved);
+}
+
+}  // namespace fibtree::scenarios

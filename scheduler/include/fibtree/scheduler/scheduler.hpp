@@ -1,0 +1,82 @@
+#pragma once
+// The central importance-based scheduler, generic over a tree of work items (it knows no robots).
+//
+// It holds the active set (leaves first; a parent joins once all its children are solved), picks
+// the next node to expand by the exponential importance 1 / (|V|^(1/n) + 1) (or uniformly, or the
+// last unsolved node), skips solved nodes whose siblings are unsolved, and runs quanta of work on
+// a tbb::task_arena until the stop token trips.
+//
+// Threading: select, markSolved, setVertexCount and the queries are safe from any thread; run()
+// is called by one thread and blocks until every worker has returned.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "fibtree/scheduler/stop_token.hpp"
+#include "fibtree/spaces/rng.hpp"
+
+
+namespace fibtree::scheduler {
+
+enum class Selector { Exponential, Uniform, LastNode };
+
+struct WorkItem {
+  int parent = -1;    ///< index of the parent item, -1 for the root
+  int dimension = 1;  ///< n in the importance criterion
+};
+
+class Scheduler {
+ public:
+  /// Items must form a tree (exactly one root, parents valid, no cycles); throws std::invalid_argument otherwise.
+  Scheduler(std::vector<WorkItem> items, Selector selector = Selector::Exponential);
+
+  int size() const { return static_cast<int>(items_.size()); }
+  int root() const { return root_; }
+  const std::vector<int>& children(int node) const { return children_[node]; }
+  bool isActive(int node) const { return state_[node].active.load(std::memory_order_acquire); }
+  bool isSolved(int node) const { return state_[node].solved.load(std::memory_order_acquire); }
+  void setVertexCount(int node, std::uint64_t vertices) { state_[node].vertices.store(vertices, std::memory_order_relaxed); }
+
+  /// Importance of a node from its vertex count and dimension.
+  static double importance(std::uint64_t vertices, int dimension);
+  /// Whether a node may be chosen now: active, and not a solved node with unsolved siblings.
+  bool selectable(int node) const;
+  /// Draws the next node to expand; -1 when nothing is selectable.
+  int select(spaces::Rng& rng) const;
+  /// Records a first solution of `node`; activates its parent once all the parent's children are
+  /// solved. Returns true if this call made the node solved.
+  bool markSolved(int node);
+
+  /// Work callback: expand `node` for one quantum; `quantum` counts that node's quanta from 0;
+  /// `worker` is in [0, threads).
+  using Quantum = std::function<void(int node, std::uint64_t quantum, int worker)>;
+
+  /// Runs `threads` workers, each selecting nodes and running quanta, until `stop` trips or
+  /// nothing is selectable. Uses `arena` when given (it must allow `threads` concurrency), else
+  /// its own arena. A worker exception trips `stop` with Error and is rethrown here.
+  void run(int threads, std::uint64_t seed, StopToken& stop, const Quantum& quantum,
+           tbb::task_arena* arena = nullptr);
+
+  /// Quanta run so far on each node.
+  std::uint64_t quantaRun(int node) const { return state_[node].quanta.load(std::memory_order_relaxed); }
+
+ private:
+  struct NodeState {
+    std::atomic<bool> active{false};
+    std::atomic<bool> solved{false};
+    std::atomic<std::uint64_t> vertices{0};
+    std::atomic<std::uint64_t> quanta{0};
+  };
+
+  std::vector<WorkItem> items_;
+  std::vector<std::vector<int>> children_;
+  std::unique_ptr<NodeState[]> state_;
+  Selector selector_;
+  int root_ = -1;
+};
+
+}  // namespace fibtree::scheduler

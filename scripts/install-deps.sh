@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian packages fibtree builds against, skipping those already present.
+# Uses sudo when not root. Safe to run repeatedly.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libtbb-dev libeigen3-dev libfcl-dev libnanoflann-dev libompl-dev libbenchmark-dev
+  libgtest-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev libassimp-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libboost-program-options-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

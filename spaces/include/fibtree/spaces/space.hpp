@@ -1,0 +1,120 @@
+#pragma once
+// State spaces as values: products of bounded R^n, SO(2) and SO(3) components.
+//
+// A state is a flat array of `storageSize()` doubles owned by the caller; no space allocates per state.
+// Threading: a Space is immutable after it is built; every const member may be called from any thread.
+//
+// Contract (tests/space_conformance_test.cpp checks it for every space):
+//   distance(q, q) == 0, distance(a, b) == distance(b, a), triangle inequality,
+//   interpolate(a, b, 0) == a, interpolate(a, b, 1) == b (up to angle normalisation),
+//   sampleUniform lands inside the bounds, enforceBounds(q) makes satisfiesBounds(q) true.
+#include <cstddef>
+#include <stdexcept>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "fibtree/spaces/rng.hpp"
+
+namespace fibtree::spaces {
+
+/// Which metric a space measures with. L-infinity is the paper's: the largest displacement of any
+/// DoF of any robot, a rotation counting by its angle. L2 combines the same per-DoF terms by sqrt of sum.
+enum class Metric { LInfinity, L2 };
+
+enum class ComponentKind {
+  Real,  ///< bounded R^n, storage n
+  SO2,   ///< planar rotation, one angle in [-pi, pi], storage 1
+  SO3,   ///< spatial rotation, unit quaternion (w, x, y, z), storage 4, DoF 3
+};
+
+struct Component {
+  ComponentKind kind = ComponentKind::Real;
+  int offset = 0;   ///< first storage index
+  int size = 0;     ///< storage length
+  int dof = 0;      ///< degrees of freedom
+  int group = 0;    ///< which robot (or other user-defined block) owns the component
+};
+
+/// Thrown for contract violations when building or using a space (bad bounds, wrong lengths).
+class SpaceError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+class Space {
+ public:
+  Space() = default;
+
+  // ---- building -------------------------------------------------------------------------------
+  /// Appends a bounded R^n component; lower[i] <= upper[i], all finite.
+  Space& addReal(std::span<const double> lower, std::span<const double> upper, int group = 0);
+  Space& addSO2(int group = 0);
+  Space& addSO3(int group = 0);
+  /// Appends all components of `other`, shifting its groups by `group_offset`.
+  Space& append(const Space& other, int group_offset = 0);
+  Space& setMetric(Metric metric);
+
+  static Space realVector(std::span<const double> lower, std::span<const double> upper);
+  static Space se2(std::span<const double> lower_xy, std::span<const double> upper_xy);
+  static Space se3(std::span<const double> lower_xyz, std::span<const double> upper_xyz);
+
+  // ---- shape ----------------------------------------------------------------------------------
+  int dof() const { return dof_; }
+  int storageSize() const { return storage_; }
+  Metric metric() const { return metric_; }
+  const std::vector<Component>& components() const { return components_; }
+  int groupCount() const { return group_count_; }
+  /// Storage indices of Real components: the axes on which box bounds are valid lower bounds.
+  const std::vector<int>& euclideanAxes() const { return euclidean_axes_; }
+  /// Lower/upper bound of storage axis i (Real axes only; angles report [-pi, pi], quaternions [-1, 1]).
+  double lowerBound(int axis) const { return lower_[axis]; }
+  double upperBound(int axis) const { return upper_[axis]; }
+
+  // ---- metric ---------------------------------------------------------------------------------
+  double distance(const double* a, const double* b) const;
+  /// The largest distance between two states of the space under its metric.
+  double maxExtent() const { return max_extent_; }
+  /// Per-group Euclidean displacement (rotations by angle): out[g] for g < groupCount().
+  void groupDisplacement(const double* a, const double* b, double* out) const;
+  /// Largest extent of each group's own subspace (diagonal of its box, pi per rotation).
+  const std::vector<double>& groupExtents() const { return group_extent_; }
+
+  // ---- geometry -------------------------------------------------------------------------------
+  /// out = geodesic point at fraction t in [0, 1] from a to b; out may alias a or b.
+  void interpolate(const double* a, const double* b, double t, double* out) const;
+  void sampleUniform(Rng& rng, double* out) const;
+  /// Uniform in the box of half-width `radius` around `center` (per DoF), clipped to the bounds.
+  void sampleUniformNear(Rng& rng, const double* center, double radius, double* out) const;
+  bool satisfiesBounds(const double* q) const;
+  void enforceBounds(double* q) const;
+  bool isFinite(const double* q) const;
+
+  // ---- user-facing configurations ---------------------------------------------------------------
+  /// A configuration has dof() numbers: SO3 is (yaw, pitch, roll), quaternion = Rz(yaw)Ry(pitch)Rx(roll).
+  void fromConfig(std::span<const double> config, double* out) const;
+  void toConfig(const double* q, double* out) const;
+  std::vector<double> fromConfig(std::span<const double> config) const;
+  std::vector<double> toConfig(const double* q) const;
+
+  std::string describe() const;
+
+ private:
+  void finish();
+
+  std::vector<Component> components_;
+  std::vector<double> lower_, upper_;
+  std::vector<int> euclidean_axes_;
+  std::vector<double> group_extent_;
+  Metric metric_ = Metric::LInfinity;
+  int dof_ = 0;
+  int storage_ = 0;
+  int group_count_ = 0;
+  bool all_real_ = true;
+  double max_extent_ = 0.0;
+};
+
+/// Wraps an angle into [-pi, pi).
+double wrapAngle(double angle);
+
+}  // namespace fibtree::spaces

@@ -1,0 +1,14 @@
+include(GoogleTest)
+
+# One executable per area keeps rebuilds small; all run under ctest.
+function(fibtree_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE fibtree_cli_lib GTest::gtest_main fibtree_options)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE FIBTREE_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference/fibrationtrees-data"
+                                              FIBTREE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+fibtree_test(space_test space_conformance_test.cpp)
+fibtree_test(nearest_test nearest_test.cpp)
