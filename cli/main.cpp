@@ -136,6 +136,22 @@ int runCheck(const std::string& scenario, const std::string& result_file, double
   return 1;
 }
 
+// Validators whose messages fit on one line and say what is expected.
+CLI::Validator numberAtLeast(double lo, bool inclusive) {
+  const std::string want = std::string("a number ") + (inclusive ? ">= " : "> ") + CLI::detail::to_string(lo);
+  return CLI::Validator(
+      [lo, inclusive, want](std::string& value) -> std::string {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(value, &used);
+          if (used == value.size() && std::isfinite(v) && (inclusive ? v >= lo : v > lo)) return {};
+        } catch (const std::exception&) {
+        }
+        return "expected " + want + ", got '" + value + "'";
+      },
+      want);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -147,10 +163,10 @@ int main(int argc, char** argv) {
   auto* solve_cmd = app.add_subcommand("solve", "Solve a scenario and report the result");
   solve_cmd->add_option("scenario", solve.scenario, "Built-in scenario name or YAML file")->required();
   solve_cmd->add_option("--planner", solve.planner, "fibration-rrt | rrt | ompl-rrt");
-  solve_cmd->add_option("--time-limit", solve.time_limit_s, "Time budget in seconds")->check(CLI::NonNegativeNumber);
+  solve_cmd->add_option("--time-limit", solve.time_limit_s, "Time budget in seconds")->check(numberAtLeast(0, true));
   solve_cmd->add_option("--seed", solve.seed, "Random seed");
-  solve_cmd->add_option("--threads", solve.threads, "Worker threads")->check(CLI::PositiveNumber);
-  solve_cmd->add_option("--range", solve.range, "Extension range (default 0.2 x the space's extent)")->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--threads", solve.threads, "Worker threads")->check(numberAtLeast(0, false));
+  solve_cmd->add_option("--range", solve.range, "Extension range (default 0.2 x the space's extent)")->check(numberAtLeast(0, false));
   solve_cmd->add_option("--goal-bias", solve.goal_bias, "Goal bias")->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--output", solve.output, "Write the result as JSON");
   solve_cmd->add_option("--svg", solve.svg, "Write a top-down picture");
@@ -172,8 +188,8 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "Benchmark planners on scenarios");
   bench_cmd->add_option("scenarios", bench.scenarios, "Built-in names or YAML files")->required();
   bench_cmd->add_option("--planners", bench_planners, "Comma-separated planners (default fibration-rrt,rrt,ompl-rrt)");
-  bench_cmd->add_option("--runs", bench.runs, "Runs per planner and scenario")->check(CLI::PositiveNumber);
-  bench_cmd->add_option("--time-limit", bench.time_limit_s, "Time budget per run in seconds")->check(CLI::NonNegativeNumber);
+  bench_cmd->add_option("--runs", bench.runs, "Runs per planner and scenario")->check(numberAtLeast(0, false));
+  bench_cmd->add_option("--time-limit", bench.time_limit_s, "Time budget per run in seconds")->check(numberAtLeast(0, true));
   bench_cmd->add_option("--threads", bench_threads, "Comma-separated thread counts (default 1)");
   bench_cmd->add_option("--seed", bench.seed, "Seed of the first run");
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
@@ -188,8 +204,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
+    return badInput(e.what());
   }
 
   try {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include <ompl/base/SpaceInformation.h>
@@ -196,6 +197,54 @@ void expectSameGeometry(const Problem& problem, std::uint64_t seed) {
 TEST(OmplBridge, SpaceInformationHasFibtreeGeometryR2) { expectSameGeometry(diskProblem(), fibtree::testing::testSeed()); }
 
 TEST(OmplBridge, SpaceInformationHasFibtreeGeometrySE2) { expectSameGeometry(cubeProblem(), fibtree::testing::testSeed()); }
+
+TEST(OmplBridge, MotionValidatorMatchesFibtreeFromSeveralThreads) {
+  const Problem problem = diskProblem();
+  auto motion = std::make_shared<MotionValidator>(problem.makeChecker());
+  const ob::SpaceInformationPtr si = fibtree::engine::makeOmplSpaceInformation(problem, motion, 5);
+  // Each thread draws its own segments and compares the OMPL answer with fibtree's.
+  auto work = [&](std::uint64_t stream, int* mismatches) {
+    fibtree::spaces::Rng rng(stream);
+    fibtree::collision::CollisionContext ctx;
+    ob::State* a = si->allocState();
+    ob::State* b = si->allocState();
+    for (int i = 0; i < 300; ++i) {
+      problem.space.sampleUniform(rng, values(a));
+      problem.space.sampleUniform(rng, values(b));
+      if (!motion->checker().isValid(values(a), ctx)) continue;
+      if (si->checkMotion(a, b) != motion->checkMotion(values(a), values(b), ctx)) ++*mismatches;
+    }
+    si->freeState(a);
+    si->freeState(b);
+  };
+  int m1 = 0, m2 = 0;
+  std::thread t1(work, 1, &m1), t2(work, 2, &m2);
+  t1.join();
+  t2.join();
+  EXPECT_EQ(m1 + m2, 0);
+}
+
+TEST(OmplBridge, LastValidStopsAtTheBox) {
+  const Problem problem = diskProblem();
+  auto motion = std::make_shared<MotionValidator>(problem.makeChecker());
+  const ob::SpaceInformationPtr si = fibtree::engine::makeOmplSpaceInformation(problem, motion, 5);
+  ob::State* a = si->allocState();
+  ob::State* b = si->allocState();
+  ob::State* last = si->allocState();
+  values(a)[0] = -4.0, values(a)[1] = 0.0;
+  values(b)[0] = 4.0, values(b)[1] = 0.0;
+  std::pair<ob::State*, double> last_valid{last, -1.0};
+  ASSERT_FALSE(si->checkMotion(a, b, last_valid));
+  // The disk (r 0.5) touches the box (x in [-1, 1]) when its centre reaches x = -1.5.
+  EXPECT_NEAR(values(last)[0], -1.5, 0.02);
+  EXPECT_LT(values(last)[0], -1.5);
+  EXPECT_NEAR(last_valid.second, 2.5 / 8.0, 0.01);
+  EXPECT_TRUE(si->isValid(last));
+  EXPECT_TRUE(si->checkMotion(a, last));
+  si->freeState(a);
+  si->freeState(b);
+  si->freeState(last);
+}
 
 TEST(OmplBridge, RejectsAValidatorOfAnotherSpace) {
   const Problem problem = diskProblem();

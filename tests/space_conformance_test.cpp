@@ -39,6 +39,8 @@ std::vector<NamedSpace> allSpaces() {
   return spaces;
 }
 
+void PrintTo(const NamedSpace& s, std::ostream* out) { *out << s.name << " (" << s.space.describe() << ")"; }
+
 class SpaceConformance : public ::testing::TestWithParam<NamedSpace> {};
 
 TEST_P(SpaceConformance, SatisfiesTheMetricAndInterpolationContract) {

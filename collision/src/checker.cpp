@@ -2,6 +2,7 @@
 
 #include <fcl/narrowphase/collision.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -36,7 +37,59 @@ inline bool fclCollide(const Geometry& a, const Eigen::Isometry3d& ta, const Geo
   return fcl::collide(&a, ta, &b, tb, request, result) > 0;
 }
 
+// Shapes whose local z axis is the world's (rotated about z only): the planar robots' and the
+// schema's obstacles. For them, cylinder-box and cylinder-cylinder contact has a closed form,
+// which is exact and spares FCL's GJK path its two heap allocations per call.
+inline bool upright(const Eigen::Isometry3d& pose) { return std::abs(pose.linear()(2, 2)) > 1.0 - 1e-12; }
+
+inline double halfHeight(const Shape& s) { return s.type == Shape::Type::Box ? 0.5 * s.box_size.z() : 0.5 * s.length; }
+
+bool uprightCylinderHitsUprightBox(const Shape& cyl, const Eigen::Isometry3d& tc, const Shape& box,
+                                   const Eigen::Isometry3d& tb) {
+  const Eigen::Vector3d d = tc.translation() - tb.translation();
+  if (std::abs(d.z()) > halfHeight(cyl) + halfHeight(box)) return false;
+  // Circle centre in the box's frame (2-D), then its distance to the rectangle.
+  const Eigen::Vector3d local = tb.linear().transpose() * d;
+  const double qx = std::clamp(local.x(), -0.5 * box.box_size.x(), 0.5 * box.box_size.x());
+  const double qy = std::clamp(local.y(), -0.5 * box.box_size.y(), 0.5 * box.box_size.y());
+  const double ex = local.x() - qx, ey = local.y() - qy;
+  return ex * ex + ey * ey <= cyl.radius * cyl.radius;
+}
+
+bool uprightCylindersHit(const Shape& a, const Eigen::Isometry3d& ta, const Shape& b, const Eigen::Isometry3d& tb) {
+  const Eigen::Vector3d d = ta.translation() - tb.translation();
+  if (std::abs(d.z()) > halfHeight(a) + halfHeight(b)) return false;
+  const double r = a.radius + b.radius;
+  return d.x() * d.x() + d.y() * d.y() <= r * r;
+}
+
+inline bool shapesCollide(const Shape& sa, const Geometry& ga, const Eigen::Isometry3d& ta, const Shape& sb,
+                          const Geometry& gb, const Eigen::Isometry3d& tb, const fcl::CollisionRequestd& request,
+                          fcl::CollisionResultd& result) {
+  using T = Shape::Type;
+  if (upright(ta) && upright(tb)) {
+    if (sa.type == T::Cylinder && sb.type == T::Box) return uprightCylinderHitsUprightBox(sa, ta, sb, tb);
+    if (sa.type == T::Box && sb.type == T::Cylinder) return uprightCylinderHitsUprightBox(sb, tb, sa, ta);
+    if (sa.type == T::Cylinder && sb.type == T::Cylinder) return uprightCylindersHit(sa, ta, sb, tb);
+  }
+  return fclCollide(ga, ta, gb, tb, request, result);
+}
+
 }  // namespace
+
+bool shapesIntersect(const Shape& a, const Eigen::Isometry3d& pose_a, const Shape& b, const Eigen::Isometry3d& pose_b) {
+  const auto ga = a.makeGeometry(), gb = b.makeGeometry();
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return shapesCollide(a, *ga, pose_a, b, *gb, pose_b, request, result);
+}
+
+bool fclShapesIntersect(const Shape& a, const Eigen::Isometry3d& pose_a, const Shape& b, const Eigen::Isometry3d& pose_b) {
+  const auto ga = a.makeGeometry(), gb = b.makeGeometry();
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fclCollide(*ga, pose_a, *gb, pose_b, request, result);
+}
 
 ValidityChecker::ValidityChecker(spaces::Space space, std::shared_ptr<const World> world,
                                  std::vector<RobotPlacement> robots, bool check_robot_pairs)
@@ -93,7 +146,7 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
       // Robot against the world, link by link, behind an AABB test.
       for (const Obstacle& o : obstacles) {
         if (!overlaps(s.link_lo[k], s.link_hi[k], o.aabb_lo, o.aabb_hi)) continue;
-        if (fclCollide(*link.geometry, s.link_poses[k], *o.geometry, o.pose, s.request, s.result)) {
+        if (shapesCollide(link.shape, *link.geometry, s.link_poses[k], o.shape, *o.geometry, o.pose, s.request, s.result)) {
           if (why) *why = "robot " + std::to_string(r) + " (" + model.typeName() + ") hits obstacle " + o.name;
           return false;
         }
@@ -113,7 +166,8 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
         for (std::size_t j = 0; j < lb.size(); ++j) {
           const std::size_t kb = first_link_[b] + j;
           if (!overlaps(s.link_lo[ka], s.link_hi[ka], s.link_lo[kb], s.link_hi[kb])) continue;
-          if (fclCollide(*la[i].geometry, s.link_poses[ka], *lb[j].geometry, s.link_poses[kb], s.request, s.result)) {
+          if (shapesCollide(la[i].shape, *la[i].geometry, s.link_poses[ka], lb[j].shape, *lb[j].geometry, s.link_poses[kb],
+                            s.request, s.result)) {
             if (why) *why = "robot " + std::to_string(a) + " hits robot " + std::to_string(b);
             return false;
           }

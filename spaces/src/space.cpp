@@ -11,9 +11,17 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // Quaternions are (w, x, y, z).
+// Rotation angle between two unit quaternions. 4 atan2(|a - b|, |a + b|) (with b's sign flipped
+// onto a's hemisphere) stays exact near zero, where acos(|a.b|) loses half its digits.
 double quaternionAngle(const double* a, const double* b) {
-  const double dot = std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
-  return 2.0 * std::acos(std::min(1.0, dot));
+  const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  const double s = dot < 0.0 ? -1.0 : 1.0;
+  double diff = 0.0, sum = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    diff += (a[i] - s * b[i]) * (a[i] - s * b[i]);
+    sum += (a[i] + s * b[i]) * (a[i] + s * b[i]);
+  }
+  return 4.0 * std::atan2(std::sqrt(diff), std::sqrt(sum));
 }
 
 void normalizeQuaternion(double* q) {

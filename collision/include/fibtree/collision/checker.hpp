@@ -15,6 +15,12 @@
 
 namespace fibtree::collision {
 
+/// Whether two placed shapes touch, as the checker decides it (closed forms for upright
+/// cylinder-box and cylinder-cylinder pairs, FCL otherwise). For tests and tools.
+bool shapesIntersect(const Shape& a, const Eigen::Isometry3d& pose_a, const Shape& b, const Eigen::Isometry3d& pose_b);
+/// The same question put to FCL alone: the oracle the closed forms are tested against.
+bool fclShapesIntersect(const Shape& a, const Eigen::Isometry3d& pose_a, const Shape& b, const Eigen::Isometry3d& pose_b);
+
 /// One robot inside a (possibly multi-robot) state: its model and where its state starts.
 struct RobotPlacement {
   std::shared_ptr<const RobotModel> model;
