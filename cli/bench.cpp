@@ -224,9 +224,10 @@ void writeOmplLog(const LogInput& in, const std::string& path) {
     if (!runs.empty()) range = runs.front().range, goal_bias = runs.front().goal_bias;
   s << "5 experiment properties\n";
   s << "scenario STRING = " << in.scenario.key << "\n";
-  s << "robots INTEGER = " << p.robots.size() << "\n";
+  // The reader adds them as columns of its experiments table: names must be valid SQL column names.
+  s << "robot_count INTEGER = " << p.robots.size() << "\n";
   s << "dof INTEGER = " << p.space.dof() << "\n";
-  s << "range REAL = " << fmt(range) << "\n";
+  s << "extension_range REAL = " << fmt(range) << "\n";
   s << "goal_bias REAL = " << fmt(goal_bias) << "\n";
   s << "Running on " << hostName() << "\n";
   s << "Starting at " << localTime(in.started) << "\n";
@@ -272,7 +273,7 @@ void writeCsvRow(std::ostream& out, const std::string& scenario, const Config& c
   out << csvField(scenario) << "," << c.planner << "," << c.threads << "," << r.run << "," << r.seed << ","
       << (r.solved() ? 1 : 0) << "," << engine::toString(r.status) << "," << fmt(r.time_s) << "," << r.iterations << ","
       << r.vertices << "," << r.collision_checks << "," << (r.path_states ? fmt(r.path_length) : "") << ","
-      << fmt(r.iterationsPerSecond(), 6) << "\n";
+      << std::llround(r.iterationsPerSecond()) << "\n";
 }
 
 // ---- the summary table ---------------------------------------------------------------------------
@@ -290,7 +291,7 @@ double quantile(std::vector<double> v, double q) {
 void printTable(const Scenario& sc, const BenchOptions& o, const std::vector<Config>& configs,
                 const std::vector<std::vector<RunRecord>>& runs, double duration_s) {
   const engine::Problem& p = sc.problem;
-  std::printf("\n%s (%s, %zu robots, %d DoF): %d runs per planner, %s s limit, %.1f s total\n", sc.key.c_str(),
+  std::printf("\n%s (%s, %zu robots, %d DoF): %d runs per planner, %s s limit, %.3g s in all\n", sc.key.c_str(),
               p.name.c_str(), p.robots.size(), p.space.dof(), o.runs, fmt(o.time_limit_s).c_str(), duration_s);
   std::printf("  %-16s %7s %8s %10s %10s %10s %12s %12s\n", "planner", "threads", "solved", "median s", "q1 s", "q3 s",
               "iter/s", "checks/s");
@@ -423,8 +424,9 @@ int runBench(const BenchOptions& options) {
       if (!kind) return badInput("unknown planner '" + name + "'");
       Config c{*kind, name, t, "geometric_" + name, name};
       if (options.threads.size() > 1) {
-        c.log_name += "-" + std::to_string(t) + "t";
-        c.label += " (" + std::to_string(t) + (t == 1 ? " thread)" : " threads)");
+        const std::string n = std::to_string(t);
+        c.log_name.append("-").append(n).append("t");
+        c.label.append(" (").append(n).append(t == 1 ? " thread)" : " threads)");
       }
       configs.push_back(std::move(c));
     }
