@@ -323,7 +323,7 @@ class Progress {
         std::unique_lock lock(mutex_);
         while (!stop.stop_requested()) {
           wake_.wait_for(lock, stop, std::chrono::milliseconds(250), [] { return false; });
-          if (active_) drawLine();
+          if (active_) drawLine(true);
         }
       });
   }
@@ -340,6 +340,7 @@ class Progress {
     total_ = total;
     done_ = solved_ = 0;
     start_ = last_plain_ = Clock::now();
+    last_draw_ = {};  // draw the first line at once
     active_ = true;
     if (!tty_) std::fprintf(stderr, "bench: %s: %zu runs\n", scenario.c_str(), total);
   }
@@ -350,7 +351,7 @@ class Progress {
     planner_ = planner;
     run_ = run;
     runs_ = runs;
-    if (tty_) drawLine();
+    if (tty_) drawLine(false);
   }
 
   void finished(bool solved) {
@@ -359,7 +360,7 @@ class Progress {
     ++done_;
     if (solved) ++solved_;
     if (tty_) {
-      drawLine();
+      drawLine(false);
     } else if (secondsSince(last_plain_) >= 5.0 && done_ < total_) {
       std::fprintf(stderr, "bench: %s\n", text().c_str());
       last_plain_ = Clock::now();
@@ -370,7 +371,8 @@ class Progress {
     if (!enabled_) return;
     std::unique_lock lock(mutex_);
     active_ = false;
-    std::fprintf(stderr, tty_ ? "\r\033[K%s\n" : "bench: %s\n", text().c_str());
+    std::fprintf(stderr, "%sbench: %s: %zu runs, %zu solved, %.1f s\n", tty_ ? "\r\033[K" : "", scenario_.c_str(), done_,
+                 solved_, secondsSince(start_));
   }
 
  private:
@@ -380,7 +382,10 @@ class Progress {
                   run_, runs_, solved_, done_, secondsSince(start_));
     return buf;
   }
-  void drawLine() const {
+  /// Fast runs finish thousands of times a second: redraw at most every 100 ms unless forced.
+  void drawLine(bool force) {
+    if (!force && secondsSince(last_draw_) < 0.1) return;
+    last_draw_ = Clock::now();
     constexpr int kWidth = 24;
     const int filled = total_ ? static_cast<int>(kWidth * done_ / total_) : 0;
     std::string bar(static_cast<std::size_t>(filled), '#');
@@ -396,7 +401,7 @@ class Progress {
   int run_ = 0, runs_ = 0;
   std::size_t total_ = 0, done_ = 0, solved_ = 0;
   bool active_ = false;
-  Clock::time_point start_ = Clock::now(), last_plain_ = Clock::now();
+  Clock::time_point start_ = Clock::now(), last_plain_ = Clock::now(), last_draw_ = Clock::now();
   std::jthread ticker_;  // last: destroyed (stopped and joined) first
 };
 

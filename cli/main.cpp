@@ -38,8 +38,25 @@ struct SolveOptions {
   int threads = 1;
   std::string output, svg, data_dir;
   std::optional<double> range, goal_bias;
+  std::string tree = "scenario", goal_mode = "top-down", selector = "exponential";
+  bool no_section_search = false;
   bool quiet = false;
 };
+
+// Fills the Fibration-RRT choices of `settings` from option strings; returns an error or "".
+std::string applyTreeOptions(const std::string& tree, const std::string& goal_mode, const std::string& selector,
+                             engine::PlannerSettings& settings) {
+  const auto t = engine::parseTreeChoice(tree);
+  if (!t) return "--tree: unknown tree '" + tree + "' (scenario, none, decomposition, prioritization)";
+  const auto g = engine::parseGoalMode(goal_mode);
+  if (!g) return "--goal-mode: unknown goal mode '" + goal_mode + "' (top-down, bottom-up)";
+  const auto s = engine::parseSelector(selector);
+  if (!s) return "--selector: unknown selector '" + selector + "' (exponential, uniform, last-node)";
+  settings.tree = *t;
+  settings.goal_mode = *g;
+  settings.selector = *s;
+  return {};
+}
 
 int runSolve(const SolveOptions& o) {
   const auto planner = engine::parsePlanner(o.planner);
@@ -52,6 +69,9 @@ int runSolve(const SolveOptions& o) {
   settings.threads = o.threads;
   settings.range = o.range;
   settings.goal_bias = o.goal_bias;
+  settings.section_search = !o.no_section_search;
+  if (const std::string error = applyTreeOptions(o.tree, o.goal_mode, o.selector, settings); !error.empty())
+    return badInput(error);
   const engine::Result result = engine::solve(problem, settings);
   if (result.status == engine::Status::InvalidInput) return badInput(problem.source + ": " + result.message);
   const nlohmann::json json = cli::resultToJson(problem, result, {o.scenario, o.seed, o.threads});
@@ -72,6 +92,13 @@ int runSolve(const SolveOptions& o) {
     std::printf("path         %zu states, length %.3f (%s metric)\n", result.path.size(),
                 json["path_length"].get<double>(),
                 problem.space.metric() == spaces::Metric::LInfinity ? "L-infinity" : "L2");
+    if (result.nodes.size() > 1) {
+      std::printf("tree         %s, %zu nodes\n", engine::toString(settings.tree), result.nodes.size());
+      for (const auto& n : result.nodes)
+        std::printf("  %-24s dim %-3d vertices %-8llu iterations %-8llu solved at %s\n", n.name.c_str(), n.dimension,
+                    static_cast<unsigned long long>(n.vertices), static_cast<unsigned long long>(n.iterations),
+                    n.first_solution_s < 0 ? "-" : (std::to_string(n.first_solution_s) + " s").c_str());
+    }
     if (!o.output.empty()) std::printf("wrote        %s\n", o.output.c_str());
     if (!o.svg.empty()) std::printf("wrote        %s\n", o.svg.c_str());
   }
@@ -171,7 +198,19 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--output", solve.output, "Write the result as JSON");
   solve_cmd->add_option("--svg", solve.svg, "Write a top-down picture");
   solve_cmd->add_option("--data-dir", solve.data_dir, "Folder that scenario file names resolve against");
+  solve_cmd->add_option("--tree", solve.tree, "Fibration tree: scenario | none | decomposition | prioritization");
+  solve_cmd->add_option("--goal-mode", solve.goal_mode, "top-down | bottom-up");
+  solve_cmd->add_option("--selector", solve.selector, "Node selection: exponential | uniform | last-node");
+  solve_cmd->add_flag("--no-section-search", solve.no_section_search, "Skip the path-section search");
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
+
+  std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
+  bool tree_dot = false;
+  auto* tree_cmd = app.add_subcommand("tree", "Print the fibration tree of a scenario");
+  tree_cmd->add_option("scenario", tree_scenario, "Built-in scenario name or YAML file")->required();
+  tree_cmd->add_option("--tree", tree_choice, "scenario | none | decomposition | prioritization");
+  tree_cmd->add_flag("--dot", tree_dot, "Print Graphviz DOT");
+  tree_cmd->add_option("--data-dir", tree_data_dir, "Folder that scenario file names resolve against");
 
   auto* list_cmd = app.add_subcommand("list", "List the built-in scenarios");
 
@@ -210,6 +249,14 @@ int main(int argc, char** argv) {
   try {
     if (*solve_cmd) return runSolve(solve);
     if (*list_cmd) return runList();
+    if (*tree_cmd) {
+      const auto choice = engine::parseTreeChoice(tree_choice);
+      if (!choice) return badInput("--tree: unknown tree '" + tree_choice + "'");
+      const engine::Problem problem = loadScenario(tree_scenario, tree_data_dir);
+      const engine::FibrationTree tree = engine::buildTree(problem, *choice);
+      std::fputs((tree_dot ? tree.dot() : tree.describe()).c_str(), stdout);
+      return 0;
+    }
     if (*check_cmd) return runCheck(check_scenario, check_result, check_resolution, check_data_dir);
     if (*bench_cmd) {
       auto split = [](const std::string& s) {

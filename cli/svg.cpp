@@ -362,14 +362,24 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
     drawFootprint(s, f, view, f.kind == Footprint::Kind::Triangles ? "stroke=\"none\"" : "");
   s << "</g>\n";
 
+  // Layers across robots: starts, then goals, then paths. Robots often swap places, and a goal
+  // outline must stay visible on top of another robot's filled start.
+  s << "<g id=\"starts\">\n";
   for (std::size_t r = 0; r < problem.robots.size(); ++r) {
     const std::string c = colour(r);
-    s << "<g id=\"robot-" << r << "\">\n";
-    for (const auto& f : at_goal[r])
-      drawFootprint(s, f, view, "fill=\"" + c + "\" fill-opacity=\"0.08\" stroke=\"" + c +
-                                    "\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"");
     for (const auto& f : at_start[r])
       drawFootprint(s, f, view, "fill=\"" + c + "\" fill-opacity=\"0.3\" stroke=\"" + c + "\" stroke-width=\"1.5\"");
+  }
+  s << "</g>\n<g id=\"goals\">\n";
+  for (std::size_t r = 0; r < problem.robots.size(); ++r) {
+    const std::string c = colour(r);
+    for (const auto& f : at_goal[r])
+      drawFootprint(s, f, view, "fill=\"" + c + "\" fill-opacity=\"0.08\" stroke=\"" + c +
+                                    "\" stroke-width=\"2\" stroke-dasharray=\"6 4\"");
+  }
+  s << "</g>\n<g id=\"paths\">\n";
+  for (std::size_t r = 0; r < problem.robots.size(); ++r) {
+    const std::string c = colour(r);
     if (!paths[r].empty()) {
       s << "<polyline fill=\"none\" stroke=\"" << c
         << "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"";
@@ -379,8 +389,8 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
       }
       s << "\"/>\n";
     }
-    s << "</g>\n";
   }
+  s << "</g>\n";
 
   // Frame, ticks and labels.
   s << "<rect x=\"" << px(view.left) << "\" y=\"" << px(view.top) << "\" width=\"" << px(plot_w) << "\" height=\""

@@ -152,9 +152,13 @@ void BM_RrtIteration(benchmark::State& state) {
   const engine::Problem problem = loadScenario("disks-in-crossing");
   auto motion = std::make_shared<collision::MotionValidator>(problem.makeChecker());
   // An unreachable goal keeps the tree growing for the whole benchmark.
-  std::vector<double> goal = problem.goal;
-  engine::NodePlanner node(engine::NodeSetup{motion, problem.start, goal, 0.0, 0.2 * problem.space.maxExtent(), 0.0,
-                                             std::size_t{1} << 22});
+  engine::NodeSetup setup;
+  setup.motion = motion;
+  setup.start = problem.start;
+  setup.goal = std::make_shared<engine::BallGoal>(motion->checker().space(), problem.goal, 0.0);
+  setup.range = 0.2 * problem.space.maxExtent();
+  setup.goal_bias = 0.0;
+  engine::NodePlanner node(std::move(setup));
   spaces::Rng rng(5);
   collision::CollisionContext ctx;
   engine::ExtendScratch scratch;

@@ -6,28 +6,62 @@
 
 namespace fibtree::engine {
 
+void PathSnapshot::at(const spaces::Space& space, double s, double* out) const {
+  const double total = cumulative.back();
+  if (states.size() == 1 || total <= 0.0) {
+    std::copy(states.front().begin(), states.front().end(), out);
+    return;
+  }
+  const double target = std::clamp(s, 0.0, 1.0) * total;
+  const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), target);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - cumulative.begin()), states.size() - 1);
+  const std::size_t a = i == 0 ? 0 : i - 1;
+  const double seg = cumulative[i] - cumulative[a];
+  const double t = seg > 0.0 ? (target - cumulative[a]) / seg : 0.0;
+  space.interpolate(states[a].data(), states[i].data(), t, out);
+}
+
+void PathSnapshot::sampleUniform(const spaces::Space& space, spaces::Rng& rng, double* out) const {
+  at(space, rng.uniform01(), out);
+}
+
 NodePlanner::NodePlanner(NodeSetup setup)
     : setup_(std::move(setup)), space_(setup_.motion->checker().space()),
       store_(space_.storageSize(), setup_.max_vertices), index_(space_, store_) {
-  if (static_cast<int>(setup_.start.size()) != space_.storageSize() ||
-      static_cast<int>(setup_.goal.size()) != space_.storageSize())
-    throw std::invalid_argument("node planner: start or goal has the wrong size");
+  if (static_cast<int>(setup_.start.size()) != space_.storageSize())
+    throw std::invalid_argument("node planner: the start has the wrong size");
+  if (!setup_.goal) throw std::invalid_argument("node planner: no goal region");
   store_.add(setup_.start.data(), kNoVertex);
   index_.update();
-  if (space_.distance(setup_.start.data(), setup_.goal.data()) <= setup_.goal_threshold) goal_vertex_.store(0);
+  if (setup_.goal->satisfied(setup_.start.data())) publishSolution(0);
+}
+
+NodePlanner::~NodePlanner() { delete solution_.load(); }
+
+void NodePlanner::publishSolution(VertexId goal_vertex) {
+  VertexId none = kNoVertex;
+  if (!goal_vertex_.compare_exchange_strong(none, goal_vertex, std::memory_order_acq_rel)) return;
+  // Only the thread that won the race builds and publishes the snapshot.
+  auto* snapshot = new PathSnapshot;
+  snapshot->states = pathTo(goal_vertex);
+  snapshot->cumulative.push_back(0.0);
+  for (std::size_t i = 1; i < snapshot->states.size(); ++i)
+    snapshot->cumulative.push_back(snapshot->cumulative.back() +
+                                   space_.distance(snapshot->states[i - 1].data(), snapshot->states[i].data()));
+  solution_.store(snapshot, std::memory_order_release);
 }
 
 void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
                          ExtendScratch& scratch, scheduler::StopToken& stop) {
-  const double* goal = setup_.goal.data();
   double* sample = scratch.sample.data();
   double* extended = scratch.extended.data();
-  const int n = space_.storageSize();
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
-    if (solved() || stop.stopRequested()) break;
+    if ((setup_.stop_when_solved && solved()) || stop.stopRequested()) break;
     if (rng.uniform01() < setup_.goal_bias)
-      std::copy(goal, goal + n, sample);
+      setup_.goal->sampleGoal(rng, sample);
+    else if (setup_.sampler)
+      setup_.sampler->sample(rng, sample, scratch.child.data());
     else
       space_.sampleUniform(rng, sample);
     double d = 0.0;
@@ -46,14 +80,37 @@ void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::
       break;
     }
     index_.update();
-    if (space_.distance(target, goal) <= setup_.goal_threshold) {
-      VertexId none = kNoVertex;
-      goal_vertex_.compare_exchange_strong(none, id, std::memory_order_acq_rel);
-      ++done;
-      break;
+    if (!solved() && setup_.goal->satisfied(target)) {
+      publishSolution(id);
+      if (setup_.stop_when_solved) {
+        ++done;
+        break;
+      }
     }
   }
   iterations_.fetch_add(done, std::memory_order_relaxed);
+}
+
+VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<double>>& states,
+                               collision::CollisionContext& ctx, bool* reached_goal, std::size_t* valid_count) {
+  if (reached_goal) *reached_goal = false;
+  std::size_t added = 0;
+  VertexId last = from;
+  for (const auto& q : states) {
+    if (!setup_.motion->checkMotion(store_.state(last), q.data(), ctx)) break;
+    const VertexId id = store_.add(q.data(), last);
+    if (id == kNoVertex) break;
+    index_.update();
+    last = id;
+    ++added;
+    if (setup_.goal->satisfied(q.data())) {
+      publishSolution(id);
+      if (reached_goal) *reached_goal = true;
+      break;
+    }
+  }
+  if (valid_count) *valid_count = added;
+  return last;
 }
 
 VertexId NodePlanner::closestToGoal(double* distance) const {
@@ -61,7 +118,7 @@ VertexId NodePlanner::closestToGoal(double* distance) const {
   VertexId best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    const double d = space_.distance(store_.state(static_cast<VertexId>(i)), setup_.goal.data());
+    const double d = setup_.goal->distance(store_.state(static_cast<VertexId>(i)));
     if (d < best_d) {
       best_d = d;
       best = static_cast<VertexId>(i);
@@ -71,9 +128,7 @@ VertexId NodePlanner::closestToGoal(double* distance) const {
   return best;
 }
 
-std::vector<std::vector<double>> NodePlanner::path() const {
-  VertexId v = goal_vertex_.load(std::memory_order_acquire);
-  if (v == kNoVertex) v = closestToGoal(nullptr);
+std::vector<std::vector<double>> NodePlanner::pathTo(VertexId v) const {
   std::vector<std::vector<double>> states;
   for (; v != kNoVertex; v = store_.parent(v)) {
     const double* s = store_.state(v);
@@ -83,12 +138,23 @@ std::vector<std::vector<double>> NodePlanner::path() const {
   return states;
 }
 
+std::vector<std::vector<double>> NodePlanner::path() const {
+  VertexId v = goal_vertex_.load(std::memory_order_acquire);
+  if (v == kNoVertex) v = closestToGoal(nullptr);
+  return pathTo(v);
+}
+
 double NodePlanner::pathGoalDistance() const {
   const VertexId v = goal_vertex_.load(std::memory_order_acquire);
-  if (v != kNoVertex) return space_.distance(store_.state(v), setup_.goal.data());
+  if (v != kNoVertex) return setup_.goal->distance(store_.state(v));
   double d = 0.0;
   closestToGoal(&d);
   return d;
+}
+
+const double* NodePlanner::goalState() const {
+  const VertexId v = goal_vertex_.load(std::memory_order_acquire);
+  return v == kNoVertex ? nullptr : store_.state(v);
 }
 
 }  // namespace fibtree::engine

@@ -1,9 +1,9 @@
 #pragma once
-// PlanNode without a base space: the RRT extend loop of one fibration-tree node over a shared,
-// lock-free tree. Internal to the engine.
+// PlanNode: the RRT of one fibration-tree node over a shared, lock-free tree. Internal to the engine.
 //
 // Threading: expand() may run on several threads at once (each with its own Rng, context and
-// scratch); they share the tree store and the nearest-neighbour index.
+// scratch); they share the tree store and the nearest-neighbour index. The first solution path
+// is published once as an immutable snapshot that other nodes' samplers read without locks.
 #include <atomic>
 #include <memory>
 #include <vector>
@@ -16,22 +16,74 @@
 
 namespace fibtree::engine {
 
+/// Per-worker buffers, allocated once so that the extend loop never touches the heap.
+struct ExtendScratch {
+  std::vector<double> sample, extended, child;
+  void fit(int state_size, int child_size = 0) {
+    sample.resize(state_size);
+    extended.resize(state_size);
+    child.resize(std::max(child_size, state_size));
+  }
+};
+
+/// Where a node's random states come from. Threading: const and called concurrently.
+class NodeSampler {
+ public:
+  virtual ~NodeSampler() = default;
+  /// Writes one state into `out`; `scratch` holds at least the largest child state.
+  virtual void sample(spaces::Rng& rng, double* out, double* scratch) const = 0;
+};
+
+/// A node's goal region. Threading: const and called concurrently.
+class GoalRegion {
+ public:
+  virtual ~GoalRegion() = default;
+  virtual bool satisfied(const double* q) const = 0;
+  /// A goal state to steer towards (the goal bias).
+  virtual void sampleGoal(spaces::Rng& rng, double* out) const = 0;
+  /// How far q is from the region (0 inside); used for approximate results.
+  virtual double distance(const double* q) const = 0;
+};
+
+/// The ball of `threshold` around one state, in the space's metric.
+class BallGoal final : public GoalRegion {
+ public:
+  BallGoal(const spaces::Space& space, std::vector<double> goal, double threshold)
+      : space_(space), goal_(std::move(goal)), threshold_(threshold) {}
+  bool satisfied(const double* q) const override { return space_.distance(q, goal_.data()) <= threshold_; }
+  void sampleGoal(spaces::Rng&, double* out) const override { std::copy(goal_.begin(), goal_.end(), out); }
+  double distance(const double* q) const override {
+    return std::max(0.0, space_.distance(q, goal_.data()) - threshold_);
+  }
+  const std::vector<double>& state() const { return goal_; }
+
+ private:
+  const spaces::Space& space_;
+  std::vector<double> goal_;
+  double threshold_;
+};
+
+/// A published solution: states from start to goal with cumulative lengths, for arc-length sampling.
+struct PathSnapshot {
+  std::vector<std::vector<double>> states;
+  std::vector<double> cumulative;  ///< cumulative[i] = length from states[0] to states[i]
+  /// A point uniform in arc length along the path.
+  void sampleUniform(const spaces::Space& space, spaces::Rng& rng, double* out) const;
+  /// The point at arc-length fraction s in [0, 1].
+  void at(const spaces::Space& space, double s, double* out) const;
+};
+
 struct NodeSetup {
   std::shared_ptr<const collision::MotionValidator> motion;
-  std::vector<double> start, goal;
-  double goal_threshold = 0.0;
+  std::vector<double> start;
+  std::shared_ptr<const GoalRegion> goal;
   double range = 1.0;
   double goal_bias = 0.05;
   std::size_t max_vertices = std::size_t{1} << 22;
-};
-
-/// Per-worker buffers, allocated once so that the extend loop never touches the heap.
-struct ExtendScratch {
-  std::vector<double> sample, extended;
-  void fit(int state_size) {
-    sample.resize(state_size);
-    extended.resize(state_size);
-  }
+  std::shared_ptr<const NodeSampler> sampler;  ///< null: uniform sampling (a leaf)
+  /// The root stops at its first solution; nodes below keep growing so that restriction
+  /// sampling over their trees eventually covers their whole spaces (completeness).
+  bool stop_when_solved = true;
 };
 
 class NodePlanner {
@@ -43,25 +95,42 @@ class NodePlanner {
   void expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx, ExtendScratch& scratch,
               scheduler::StopToken& stop);
 
+  /// Adds the valid prefix of the chain from vertex `from` through `states` (checking each
+  /// segment); returns the last vertex added (`from` if none). Marks the node solved when a
+  /// state lands in the goal region, and then reports true through `reached_goal`.
+  VertexId addChain(VertexId from, const std::vector<std::vector<double>>& states, collision::CollisionContext& ctx,
+                    bool* reached_goal, std::size_t* valid_count = nullptr);
+
   bool solved() const { return goal_vertex_.load(std::memory_order_acquire) != kNoVertex; }
   std::uint64_t iterations() const { return iterations_.load(std::memory_order_relaxed); }
   std::size_t vertices() const { return store_.size(); }
   const spaces::Space& space() const { return space_; }
   const NodeSetup& setup() const { return setup_; }
+  const TreeStore& store() const { return store_; }
+  const collision::MotionValidator& motion() const { return *setup_.motion; }
 
+  /// The published first solution, or null. Immutable once non-null.
+  const PathSnapshot* solution() const { return solution_.load(std::memory_order_acquire); }
   /// States from the start to the goal vertex (or to the vertex nearest the goal when unsolved).
   std::vector<std::vector<double>> path() const;
-  /// Distance from the path's end to the goal.
+  /// Distance from the path's end to the goal region.
   double pathGoalDistance() const;
+  /// State of a vertex of the goal region that the tree reached (null while unsolved).
+  const double* goalState() const;
+
+  ~NodePlanner();
 
  private:
   VertexId closestToGoal(double* distance) const;
+  void publishSolution(VertexId goal_vertex);
+  std::vector<std::vector<double>> pathTo(VertexId v) const;
 
   NodeSetup setup_;
   const spaces::Space& space_;
   TreeStore store_;
   NearestIndex index_;
   std::atomic<VertexId> goal_vertex_{kNoVertex};
+  std::atomic<const PathSnapshot*> solution_{nullptr};
   std::atomic<std::uint64_t> iterations_{0};
 };
 

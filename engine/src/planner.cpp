@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fibration_rrt.hpp"
 #include "node_planner.hpp"
 #include "ompl_bridge.hpp"
 
@@ -28,6 +29,57 @@ const char* toString(PlannerKind planner) {
     case PlannerKind::OmplRrt: return "ompl-rrt";
   }
   return "unknown";
+}
+
+const char* toString(TreeChoice tree) {
+  switch (tree) {
+    case TreeChoice::Scenario: return "scenario";
+    case TreeChoice::None: return "none";
+    case TreeChoice::Decomposition: return "decomposition";
+    case TreeChoice::Prioritization: return "prioritization";
+  }
+  return "unknown";
+}
+
+std::optional<TreeChoice> parseTreeChoice(const std::string& name) {
+  for (TreeChoice t : {TreeChoice::Scenario, TreeChoice::None, TreeChoice::Decomposition, TreeChoice::Prioritization})
+    if (name == toString(t)) return t;
+  return std::nullopt;
+}
+
+std::optional<GoalMode> parseGoalMode(const std::string& name) {
+  if (name == "top-down") return GoalMode::TopDown;
+  if (name == "bottom-up") return GoalMode::BottomUp;
+  return std::nullopt;
+}
+
+std::optional<scheduler::Selector> parseSelector(const std::string& name) {
+  if (name == "exponential") return scheduler::Selector::Exponential;
+  if (name == "uniform") return scheduler::Selector::Uniform;
+  if (name == "last-node" || name == "last_level") return scheduler::Selector::LastNode;
+  return std::nullopt;
+}
+
+FibrationTree buildTree(const Problem& problem, TreeChoice choice) {
+  if (choice == TreeChoice::Scenario) return problem.tree.size() > 0 ? problem.tree : problem.rootOnlyTree();
+  FibrationTree tree = problem.rootOnlyTree();
+  if (choice == TreeChoice::None || problem.robots.size() < 2) return tree;
+  const std::vector<NodeRobot> all = tree.node(0).robots;
+  if (choice == TreeChoice::Decomposition) {
+    for (const NodeRobot& r : all) tree.connect(0, tree.addNode(r.name, {r}));
+  } else {
+    // Robot 1 first: each node drops the last robot of its parent.
+    int parent = 0;
+    for (std::size_t k = all.size() - 1; k >= 1; --k) {
+      std::vector<NodeRobot> prefix(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k));
+      std::string name = prefix.size() == 1 ? prefix[0].name : "[" + prefix.front().name + ".." + prefix.back().name + "]";
+      const int child = tree.addNode(std::move(name), std::move(prefix));
+      tree.connect(parent, child);
+      parent = child;
+    }
+  }
+  tree.finish(problem.space.metric());
+  return tree;
 }
 
 std::vector<std::string> plannerNames() { return {"fibration-rrt", "rrt", "ompl-rrt"}; }
@@ -66,7 +118,7 @@ Status stopStatus(scheduler::StopReason reason) {
 void finishUnsolved(const NodePlanner& node, const Problem& problem, scheduler::StopReason reason, Result& result) {
   result.status = stopStatus(reason);
   result.goal_distance = node.pathGoalDistance();
-  const double start_distance = problem.space.distance(problem.start.data(), problem.goal.data());
+  const double start_distance = node.setup().goal->distance(problem.start.data());
   if (result.status == Status::Timeout && result.goal_distance < start_distance) {
     result.status = Status::Approximate;
     result.path = node.path();
@@ -81,28 +133,6 @@ void runRrt(NodePlanner& node, const PlannerSettings& settings, scheduler::StopT
   scratch.fit(node.space().storageSize());
   while (!node.solved() && !stop.stopRequested()) node.expand(settings.iterations_per_quantum, rng, ctx, scratch, stop);
   result.collision_checks = ctx.state_checks;
-}
-
-void runFibrationRrt(NodePlanner& node, const PlannerSettings& settings, scheduler::StopToken& stop,
-                     Result& result) {
-  // Root-only fibration tree: the scheduler drives quanta of PlanNode on one node.
-  scheduler::Scheduler sched({scheduler::WorkItem{-1, node.space().dof()}}, settings.selector);
-  std::vector<collision::CollisionContext> contexts(settings.threads);
-  std::vector<ExtendScratch> scratch(settings.threads);
-  for (auto& s : scratch) s.fit(node.space().storageSize());
-  const auto t0 = Clock::now();
-  double first_solution_s = -1.0;
-  sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
-    spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
-    node.expand(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop);
-    sched.setVertexCount(id, node.vertices());
-    if (node.solved() && sched.markSolved(id)) {
-      first_solution_s = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (id == sched.root()) stop.requestStop(scheduler::StopReason::Solved);
-    }
-  });
-  for (const auto& c : contexts) result.collision_checks += c.state_checks;
-  result.nodes.push_back({node.space().dof(), node.vertices(), node.iterations(), first_solution_s});
 }
 
 }  // namespace
@@ -146,13 +176,26 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
   result.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(0.05));
   if (settings.planner == PlannerKind::OmplRrt) {
     detail::solveWithOmplRrt(problem, settings, result.range, result.goal_bias, motion, stop, result);
+  } else if (settings.planner == PlannerKind::FibrationRrt) {
+    FibrationTree tree;
+    try {
+      tree = buildTree(problem, settings.tree);
+    } catch (const TreeError& e) {
+      result.status = Status::InvalidInput;
+      result.message = std::string("fibration tree: ") + e.what();
+      return result;
+    }
+    detail::runFibrationRrt(problem, tree, settings, result.range, result.goal_bias, stop, result);
   } else {
-    NodePlanner node(NodeSetup{motion, problem.start, problem.goal, problem.goal_threshold, result.range,
-                               result.goal_bias, settings.max_vertices});
-    if (settings.planner == PlannerKind::Rrt)
-      runRrt(node, settings, stop, result);
-    else
-      runFibrationRrt(node, settings, stop, result);
+    NodeSetup setup;
+    setup.motion = motion;
+    setup.start = problem.start;
+    setup.goal = std::make_shared<BallGoal>(checker->space(), problem.goal, problem.goal_threshold);
+    setup.range = result.range;
+    setup.goal_bias = result.goal_bias;
+    setup.max_vertices = settings.max_vertices;
+    NodePlanner node(std::move(setup));
+    runRrt(node, settings, stop, result);
     result.iterations = node.iterations();
     result.vertices = node.vertices();
     if (node.solved()) {

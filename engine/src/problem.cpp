@@ -12,6 +12,19 @@ std::shared_ptr<const collision::ValidityChecker> Problem::makeChecker() const {
   return std::make_shared<collision::ValidityChecker>(space, world, std::move(placements), true);
 }
 
+FibrationTree Problem::rootOnlyTree() const {
+  std::vector<NodeRobot> robots_of_root;
+  for (const RobotInstance& r : robots) {
+    NodeRobot nr{r.name, r.model, r.space, {}};
+    for (int i = 0; i < r.space.storageSize(); ++i) nr.root_axes.push_back(r.state_offset + i);
+    robots_of_root.push_back(std::move(nr));
+  }
+  FibrationTree t;
+  t.addNode(name.empty() ? "root" : name, std::move(robots_of_root));
+  t.finish(space.metric());
+  return t;
+}
+
 void Problem::validate() const {
   const auto n = static_cast<std::size_t>(space.storageSize());
   if (n == 0) throw std::invalid_argument("problem: the root space is empty");
@@ -24,8 +37,10 @@ void Problem::validate() const {
   if (!(goal_threshold >= 0.0) || !std::isfinite(goal_threshold))
     throw std::invalid_argument("problem: goal threshold must be finite and >= 0");
   for (const RobotInstance& r : robots)
-    if (!r.model || r.state_offset < 0 || r.state_offset >= space.storageSize())
+    if (!r.model || r.state_offset < 0 || r.state_offset + r.space.storageSize() > space.storageSize())
       throw std::invalid_argument("problem: robot " + r.name + " is not placed inside the root state");
+  if (tree.size() > 0 && tree.node(0).space.storageSize() != space.storageSize())
+    throw std::invalid_argument("problem: the fibration tree's root does not match the root space");
 }
 
 }  // namespace fibtree::engine

@@ -199,7 +199,8 @@ std::map<std::string, RobotEntry> loadRobots(const Reader& root) {
 }
 
 // Flattens the root robot into atomic robots in nesting order (the original's config layout).
-std::vector<const RobotEntry*> flattenRoot(const Reader& root, const std::map<std::string, RobotEntry>& entries) {
+std::vector<const RobotEntry*> flattenRoot(const Reader& root, const std::map<std::string, RobotEntry>& entries,
+                                           std::string* root_key) {
   const RobotEntry* top = nullptr;
   for (const auto& [key, e] : entries) {
     if (!e.root) continue;
@@ -207,6 +208,7 @@ std::vector<const RobotEntry*> flattenRoot(const Reader& root, const std::map<st
     top = &e;
   }
   if (!top) root.fail("robots", "no robot is marked 'root: True'");
+  *root_key = top->key;
   std::vector<const RobotEntry*> flat;
   std::set<std::string> on_path, used;
   std::function<void(const RobotEntry&)> visit = [&](const RobotEntry& e) {
@@ -225,6 +227,139 @@ std::vector<const RobotEntry*> flattenRoot(const Reader& root, const std::map<st
   };
   visit(*top);
   return flat;
+}
+
+// Atomic robots below an entry, in nesting order.
+void flattenEntry(const Reader& root, const std::map<std::string, RobotEntry>& entries, const RobotEntry& e,
+                  std::vector<const RobotEntry*>& out, int depth = 0) {
+  if (depth > 64) root.fail("robots." + e.key + ".robots", "composite robots form a cycle");
+  if (!e.composite) {
+    out.push_back(&e);
+    return;
+  }
+  for (const std::string& m : e.members) {
+    const auto it = entries.find(m);
+    if (it == entries.end()) root.fail("robots." + e.key + ".robots", "unknown robot '" + m + "'");
+    flattenEntry(root, entries, it->second, out, depth + 1);
+  }
+}
+
+// The `projections` section as a fibration tree, read as the original front-end reads it:
+// ProjectionMultiRobot with one child is a sequential fibration onto the parent's member of that
+// name (or the first member of the same type and size); with two or more children, child k is the
+// parent's k-th member (a parallel fibration).
+engine::FibrationTree loadProjections(const Reader& root, const std::map<std::string, RobotEntry>& entries,
+                                      const Problem& p, const std::string& root_key) {
+  engine::FibrationTree tree = p.rootOnlyTree();
+  if (!root.has("projections")) return tree;
+  const YAML::Node projections = root.node()["projections"];
+  if (!projections.IsMap()) root.fail("projections", "expected a map of projections");
+  struct Edge {
+    std::string field, parent;
+    std::vector<std::string> children;
+  };
+  std::vector<Edge> edges;
+  for (auto it = projections.begin(); it != projections.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const Reader r(root.file(), it->second, "projections." + key);
+    if (!it->second.IsMap()) r.fail("", "expected a map");
+    const std::string type = r.text("name");
+    Edge e{r.field(""), "", {}};
+    e.field.pop_back();  // drop the trailing '.'
+    if (type == "ProjectionMultiRobot") {
+      e.parent = r.text("parent");
+      e.children = r.strings("children");
+      if (e.children.empty()) r.fail("children", "a projection needs at least one child");
+    } else if (type == "ProjectionSubspace") {
+      const auto c = r.strings("connection");
+      if (c.size() != 2) r.fail("connection", "expected [parent, child]");
+      e.parent = c[0];
+      e.children = {c[1]};
+    } else {
+      r.fail("name", "projection type '" + type + "' is not supported by this build (known: ProjectionMultiRobot, ProjectionSubspace)");
+    }
+    for (const std::string& k : e.children)
+      if (!entries.count(k)) r.fail("children", "unknown robot '" + k + "'");
+    if (!entries.count(e.parent)) r.fail("parent", "unknown robot '" + e.parent + "'");
+    edges.push_back(std::move(e));
+  }
+  std::map<std::string, int> node_of{{root_key, 0}};
+  std::vector<bool> done(edges.size(), false);
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      if (done[i] || !node_of.count(edges[i].parent)) continue;
+      const Edge& e = edges[i];
+      const RobotEntry& parent = entries.at(e.parent);
+      const int parent_node = node_of.at(e.parent);
+      if (!parent.composite)
+        throw ScenarioError(root.file(), e.field, "parent " + e.parent + " is a single robot: dropping its DoFs needs a projection type this build does not have yet");
+      // Where each member of the parent starts among the parent node's robots.
+      std::vector<std::size_t> member_start;
+      std::vector<std::vector<const RobotEntry*>> member_atoms;
+      std::size_t offset = 0;
+      for (const std::string& m : parent.members) {
+        std::vector<const RobotEntry*> atoms;
+        flattenEntry(root, entries, entries.at(m), atoms);
+        member_start.push_back(offset);
+        offset += atoms.size();
+        member_atoms.push_back(std::move(atoms));
+      }
+      std::set<std::string> siblings;
+      for (std::size_t k = 0; k < e.children.size(); ++k) {
+        const std::string& child_key = e.children[k];
+        if (!siblings.insert(child_key).second)
+          throw ScenarioError(root.file(), e.field + ".children", "robot " + child_key + " appears in two branches of the parallel fibration");
+        if (node_of.count(child_key))
+          throw ScenarioError(root.file(), e.field + ".children", "robot " + child_key + " already is a node of the tree (a cycle or a second parent)");
+        std::vector<const RobotEntry*> child_atoms;
+        flattenEntry(root, entries, entries.at(child_key), child_atoms);
+        std::size_t member = k;
+        auto same_shape = [&](std::size_t m) {
+          if (member_atoms[m].size() != child_atoms.size()) return false;
+          for (std::size_t a = 0; a < child_atoms.size(); ++a)
+            if (member_atoms[m][a]->atomic.model->typeName() != child_atoms[a]->atomic.model->typeName() ||
+                member_atoms[m][a]->atomic.space.storageSize() != child_atoms[a]->atomic.space.storageSize())
+              return false;
+          return true;
+        };
+        if (e.children.size() == 1) {
+          member = parent.members.size();
+          for (std::size_t m = 0; m < parent.members.size(); ++m)
+            if (parent.members[m] == child_key) member = m;
+          for (std::size_t m = 0; m < parent.members.size() && member == parent.members.size(); ++m)
+            if (same_shape(m)) member = m;
+          if (member == parent.members.size())
+            throw ScenarioError(root.file(), e.field + ".children", "robot " + child_key + " matches no robot of " + e.parent);
+        } else if (k >= parent.members.size()) {
+          throw ScenarioError(root.file(), e.field + ".children", e.parent + " has only " + std::to_string(parent.members.size()) + " robots");
+        }
+        if (!same_shape(member))
+          throw ScenarioError(root.file(), e.field + ".children", "robot " + child_key + " does not match " + e.parent + "'s robot " +
+                              parent.members[member] + " (incompatible spaces)");
+        std::vector<engine::NodeRobot> robots;
+        for (std::size_t a = 0; a < child_atoms.size(); ++a) {
+          const engine::NodeRobot& over = tree.node(parent_node).robots[member_start[member] + a];
+          const AtomicRobot& atom = child_atoms[a]->atomic;
+          robots.push_back({child_atoms[a]->key, atom.model, atom.space, over.root_axes});
+        }
+        const int child_node = tree.addNode(child_key, std::move(robots));
+        tree.connect(parent_node, child_node);
+        node_of[child_key] = child_node;
+      }
+      done[i] = true;
+      progress = true;
+    }
+  }
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    if (!done[i])
+      throw ScenarioError(root.file(), edges[i].field + ".parent", "robot " + edges[i].parent + " is not in the tree below the root robot " + root_key);
+  try {
+    tree.finish(p.space.metric());
+  } catch (const engine::TreeError& err) {
+    throw ScenarioError(root.file(), "projections", err.what());
+  }
+  return tree;
 }
 
 std::vector<double> readJointConfig(const Reader& problem, const std::string& which, const Problem& p) {
@@ -289,11 +424,12 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
   p.world = world;
 
   const auto entries = loadRobots(root);
-  const auto flat = flattenRoot(root, entries);
+  std::string root_key;
+  const auto flat = flattenRoot(root, entries, &root_key);
   int config_offset = 0;
   for (std::size_t g = 0; g < flat.size(); ++g) {
     const AtomicRobot& a = flat[g]->atomic;
-    engine::RobotInstance inst{a.key, a.model, p.space.storageSize(), config_offset};
+    engine::RobotInstance inst{a.key, a.model, a.space, p.space.storageSize(), config_offset};
     p.space.append(a.space, static_cast<int>(g));
     config_offset += a.space.dof();
     p.robots.push_back(inst);
@@ -307,6 +443,7 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
   p.goal_threshold = goal.number("threshold", 0.0);
   if (!(p.goal_threshold >= 0)) goal.fail("threshold", "must be >= 0");
   loadPlannerSettings(root, p);
+  p.tree = loadProjections(root, entries, p, root_key);
 
   // Start and goal must be valid states: name the field and what is wrong.
   const auto checker = p.makeChecker();

@@ -23,6 +23,20 @@ enum class PlannerKind {
   OmplRrt,       ///< OMPL's RRT on the same space, checker, metric and resolution
 };
 
+/// Which fibration tree Fibration-RRT plans over.
+enum class TreeChoice {
+  Scenario,        ///< the scenario's own `projections` (root only when it has none)
+  None,            ///< root only: Fibration-RRT is PlanNode alone
+  Decomposition,   ///< one parallel fibration onto each robot
+  Prioritization,  ///< a chain of sequential fibrations, robots in scenario order (robot 1 first)
+};
+
+/// How the nodes below the root get their goals (paper, Sec. "Goal Setting").
+enum class GoalMode {
+  TopDown,   ///< project the root goal down; children use the child threshold
+  BottomUp,  ///< leaf goals lifted upwards: a node's goal is the liftable region of its children's
+};
+
 enum class Status { Exact, Approximate, Timeout, Cancelled, InvalidInput, VertexLimit };
 
 struct PlannerSettings {
@@ -37,9 +51,23 @@ struct PlannerSettings {
   std::uint64_t iterations_per_quantum = 64;  ///< RRT iterations per scheduler quantum
   scheduler::Selector selector = scheduler::Selector::Exponential;
   bool use_scenario_overrides = true;  ///< apply the scenario's planner_settings (range, goal bias)
+
+  // Fibration-RRT (defaults: the paper's and the authors' latest code).
+  TreeChoice tree = TreeChoice::Scenario;
+  GoalMode goal_mode = GoalMode::TopDown;
+  double child_goal_threshold = 0.1;   ///< goal threshold of every node below the root
+  double path_bias = 0.5;              ///< restriction sampling: probability of sampling the base path
+  double path_radius = 0.1;            ///< ... then uniform in this box around the path point
+  double perturbation_radius = 0.05;   ///< ... else a base-tree vertex perturbed by this much
+  bool section_search = true;          ///< Alg. 6 when a node starts
+  int side_step_branching = 2;         ///< sequential section search: side steps per failure
+  int side_step_depth = 5;             ///< ... and how deep they recurse
+  int side_step_fiber_tries = 10;      ///< fiber samples per side step
+  int max_permutations = 10;           ///< parallel section search: robot orders tried
 };
 
 struct NodeStats {
+  std::string name;
   int dimension = 0;
   std::uint64_t vertices = 0;
   std::uint64_t iterations = 0;
@@ -64,6 +92,12 @@ struct Result {
 };
 
 const char* toString(Status status);
+const char* toString(TreeChoice tree);
+std::optional<TreeChoice> parseTreeChoice(const std::string& name);
+std::optional<GoalMode> parseGoalMode(const std::string& name);
+std::optional<scheduler::Selector> parseSelector(const std::string& name);
+/// The tree Fibration-RRT would plan over for this problem and choice (throws TreeError).
+FibrationTree buildTree(const Problem& problem, TreeChoice choice);
 const char* toString(PlannerKind planner);
 /// Parses "fibration-rrt", "rrt", "ompl-rrt"; std::nullopt for anything else.
 std::optional<PlannerKind> parsePlanner(const std::string& name);

@@ -10,6 +10,7 @@
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/collision/robot.hpp"
 #include "fibtree/collision/world.hpp"
+#include "fibtree/engine/fibration_tree.hpp"
 #include "fibtree/spaces/space.hpp"
 
 namespace fibtree::engine {
@@ -17,6 +18,7 @@ namespace fibtree::engine {
 struct RobotInstance {
   std::string name;  ///< the scenario's key for the robot (e.g. "Robot1")
   std::shared_ptr<const collision::RobotModel> model;
+  spaces::Space space;   ///< the robot's own space (group 0)
   int state_offset = 0;  ///< where its coordinates start in the root state
   int config_offset = 0; ///< where its numbers start in a root configuration
 };
@@ -36,11 +38,15 @@ struct Problem {
   std::vector<double> start;  ///< root state (storage layout)
   std::vector<double> goal;   ///< root state (storage layout)
   double goal_threshold = 0.0;  ///< goal region: ball of this radius in the space's metric (0: exact)
+  /// The scenario's own fibration tree (its `projections`; root only when there are none).
+  FibrationTree tree;
   /// planner_settings of the scenario, by fibtree planner name ("fibration-rrt", "rrt", ...).
   std::map<std::string, ScenarioPlannerOverrides> planner_overrides;
 
   /// The validity checker for the root space (all robots, pairwise contacts on).
   std::shared_ptr<const collision::ValidityChecker> makeChecker() const;
+  /// A root-only tree over the problem's robots.
+  FibrationTree rootOnlyTree() const;
   /// Throws std::invalid_argument naming the first broken contract (sizes, finiteness, bounds).
   void validate() const;
 };

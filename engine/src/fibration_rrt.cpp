@@ -1,0 +1,222 @@
+#include "fibration_rrt.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <set>
+
+#include "node_planner.hpp"
+#include "section_search.hpp"
+
+namespace fibtree::engine::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Alg. 5, restriction sampling: every sample of a node with children is built from its
+// children's trees and solution paths; the fiber (coordinates no child covers) is uniform.
+class RestrictionSampler final : public NodeSampler {
+ public:
+  RestrictionSampler(const FibrationTree& tree, int node, std::vector<const NodePlanner*> children,
+                     const PlannerSettings& settings)
+      : tree_(tree), node_(node), children_(std::move(children)), path_bias_(settings.path_bias),
+        path_radius_(settings.path_radius), perturbation_(settings.perturbation_radius) {}
+
+  void sample(spaces::Rng& rng, double* out, double* scratch) const override {
+    tree_.node(node_).space.sampleUniform(rng, out);
+    const auto& ids = tree_.node(node_).children;
+    for (std::size_t k = 0; k < children_.size(); ++k) {
+      sampleChild(*children_[k], rng, scratch);
+      tree_.insert(ids[k], scratch, out);
+    }
+  }
+
+  /// One restricted sample of a child: near its solution path with probability path_bias, else
+  /// near a random vertex of its tree.
+  void sampleChild(const NodePlanner& child, spaces::Rng& rng, double* out) const {
+    const spaces::Space& space = child.space();
+    const PathSnapshot* path = child.solution();
+    if (path && rng.uniform01() < path_bias_) {
+      path->sampleUniform(space, rng, out);
+      space.sampleUniformNear(rng, out, path_radius_, out);
+      return;
+    }
+    const auto vertex = static_cast<VertexId>(rng.below(child.vertices()));
+    space.sampleUniformNear(rng, child.store().state(vertex), perturbation_, out);
+  }
+
+ private:
+  const FibrationTree& tree_;
+  int node_;
+  std::vector<const NodePlanner*> children_;
+  double path_bias_, path_radius_, perturbation_;
+};
+
+// Bottom-up goals ("liftable goal region"): a node reaches its goal when every child's
+// projection is in that child's goal region and the fiber is near the lifted reference goal.
+class LiftableGoal final : public GoalRegion {
+ public:
+  LiftableGoal(const FibrationTree& tree, int node, std::vector<const NodePlanner*> children,
+               std::vector<double> reference, double threshold, std::shared_ptr<const GoalRegion> also)
+      : tree_(tree), node_(node), children_(std::move(children)), reference_(std::move(reference)),
+        threshold_(threshold), also_(std::move(also)) {}
+
+  bool satisfied(const double* q) const override { return distance(q) <= 0.0 && (!also_ || also_->satisfied(q)); }
+
+  void sampleGoal(spaces::Rng& rng, double* out) const override {
+    std::copy(reference_.begin(), reference_.end(), out);
+    const auto& ids = tree_.node(node_).children;
+    for (std::size_t k = 0; k < children_.size(); ++k) {
+      // Lift what the child actually reached when it has; else its own goal sample.
+      if (const double* reached = children_[k]->goalState()) {
+        tree_.insert(ids[k], reached, out);
+      } else {
+        std::vector<double> buffer(children_[k]->space().storageSize());  // until the child solves
+        children_[k]->setup().goal->sampleGoal(rng, buffer.data());
+        tree_.insert(ids[k], buffer.data(), out);
+      }
+    }
+  }
+
+  double distance(const double* q) const override {
+    const FibrationNode& n = tree_.node(node_);
+    double worst = 0.0;
+    std::vector<double> child_state;
+    for (std::size_t k = 0; k < children_.size(); ++k) {
+      child_state.resize(children_[k]->space().storageSize());
+      tree_.project(n.children[k], q, child_state.data());
+      worst = std::max(worst, children_[k]->setup().goal->distance(child_state.data()));
+    }
+    const auto& fiber = tree_.fiberAxes(node_);
+    if (!fiber.empty()) {
+      std::vector<double> masked(q, q + n.space.storageSize());
+      for (int a : fiber) masked[a] = reference_[a];
+      worst = std::max(worst, n.space.distance(q, masked.data()) - threshold_);
+    }
+    return std::max(0.0, worst);
+  }
+
+ private:
+  const FibrationTree& tree_;
+  int node_;
+  std::vector<const NodePlanner*> children_;
+  std::vector<double> reference_;
+  double threshold_;
+  std::shared_ptr<const GoalRegion> also_;
+};
+
+std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& problem, const FibrationNode& node) {
+  std::vector<collision::RobotPlacement> placements;
+  for (std::size_t r = 0; r < node.robots.size(); ++r) placements.push_back({node.robots[r].model, node.state_offsets[r]});
+  return std::make_shared<collision::ValidityChecker>(node.space, problem.world, std::move(placements), true);
+}
+
+// Children before parents, so that samplers and goals can point at their children's planners.
+std::vector<int> postOrder(const FibrationTree& tree) {
+  std::vector<int> order;
+  auto visit = [&](auto&& self, int i) -> void {
+    for (int c : tree.node(i).children) self(self, c);
+    order.push_back(i);
+  };
+  visit(visit, 0);
+  return order;
+}
+
+}  // namespace
+
+void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const PlannerSettings& settings,
+                     double root_range, double goal_bias, scheduler::StopToken& stop, Result& result) {
+  const int n = tree.size();
+  std::vector<std::unique_ptr<NodePlanner>> planners(n);
+  int max_state = 0;
+  for (int i : postOrder(tree)) {
+    const FibrationNode& node = tree.node(i);
+    max_state = std::max(max_state, node.space.storageSize());
+    auto checker = nodeChecker(problem, node);
+    auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
+    std::vector<const NodePlanner*> children;
+    for (int c : node.children) children.push_back(planners[c].get());
+    NodeSetup setup;
+    setup.motion = motion;
+    setup.start = tree.projectFromRoot(i, problem.start.data());
+    const std::vector<double> goal_state = tree.projectFromRoot(i, problem.goal.data());
+    const double threshold = i == 0 ? problem.goal_threshold : settings.child_goal_threshold;
+    auto ball = std::make_shared<BallGoal>(motion->checker().space(), goal_state, threshold);
+    if (settings.goal_mode == GoalMode::BottomUp && !children.empty()) {
+      // The root must still end in the user's goal region: its liftable region is intersected with it.
+      setup.goal = std::make_shared<LiftableGoal>(tree, i, children, goal_state, threshold,
+                                                  i == 0 ? std::shared_ptr<const GoalRegion>(ball) : nullptr);
+    } else {
+      setup.goal = ball;
+    }
+    setup.range = i == 0 ? root_range : 0.2 * node.space.maxExtent();
+    setup.goal_bias = goal_bias;
+    setup.max_vertices = settings.max_vertices;
+    setup.stop_when_solved = i == 0;
+    if (!children.empty()) setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+    planners[i] = std::make_unique<NodePlanner>(std::move(setup));
+  }
+
+  std::vector<scheduler::WorkItem> items;
+  for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
+  scheduler::Scheduler sched(items, settings.selector);
+  std::vector<collision::CollisionContext> contexts(settings.threads);
+  std::vector<ExtendScratch> scratch(settings.threads);
+  for (auto& s : scratch) s.fit(max_state, max_state);
+  std::unique_ptr<std::atomic<bool>[]> started(new std::atomic<bool>[n]);
+  std::vector<std::atomic<double>> first_solution_s(n);
+  for (int i = 0; i < n; ++i) {
+    started[i].store(false);
+    first_solution_s[i].store(-1.0);
+  }
+  const auto t0 = Clock::now();
+  auto noteSolved = [&](int id) {
+    if (!planners[id]->solved() || !sched.markSolved(id)) return;
+    first_solution_s[id].store(std::chrono::duration<double>(Clock::now() - t0).count());
+    if (id == 0) stop.requestStop(scheduler::StopReason::Solved);
+  };
+  // Nodes solved by their start (start already in the goal region) count from the beginning.
+  for (int i = 0; i < n; ++i)
+    if (planners[i]->solved() && tree.isLeaf(i)) noteSolved(i);
+
+  sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
+    NodePlanner& planner = *planners[id];
+    spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
+    if (!started[id].exchange(true) && settings.section_search && !tree.isLeaf(id)) {
+      std::vector<const NodePlanner*> children;
+      for (int c : tree.node(id).children) children.push_back(planners[c].get());
+      SectionSearch{tree, id, planner, children, settings, rng, contexts[worker]}.run();
+    }
+    if (id != 0 || !planner.solved())
+      planner.expand(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop);
+    sched.setVertexCount(id, planner.vertices());
+    noteSolved(id);
+  });
+
+  for (const auto& c : contexts) result.collision_checks += c.state_checks;
+  for (int i = 0; i < n; ++i) {
+    result.iterations += planners[i]->iterations();
+    result.vertices += planners[i]->vertices();
+    result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
+                            planners[i]->iterations(), first_solution_s[i].load()});
+  }
+  const NodePlanner& root = *planners[0];
+  if (root.solved()) {
+    result.status = Status::Exact;
+    result.path = root.path();
+    result.goal_distance = 0.0;
+    return;
+  }
+  const scheduler::StopReason reason = stop.reason();
+  result.status = reason == scheduler::StopReason::Cancelled     ? Status::Cancelled
+                  : reason == scheduler::StopReason::VertexLimit ? Status::VertexLimit
+                                                                 : Status::Timeout;
+  result.goal_distance = root.pathGoalDistance();
+  const double start_distance = root.setup().goal->distance(problem.start.data());
+  if (result.status == Status::Timeout && root.vertices() > 1 && result.goal_distance < start_distance) {
+    result.status = Status::Approximate;
+    result.path = root.path();
+  }
+}
+
+}  // namespace fibtree::engine::detail
