@@ -1,6 +1,6 @@
 // `fibtree bench`: the paper's benchmark protocol on fibtree's planners. Per scenario it writes the
 // OMPL 1.5 benchmark log (what the paper's tooling reads: ompl_benchmark_statistics.py, Planner
-// Arena, the success-graph plotter), appends to runs.csv and draws the success graph.
+// Arena, the success-graph plotter) and the success graph; every run is a row of runs.csv.
 #include "bench.hpp"
 
 #include <unistd.h>
@@ -16,7 +16,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <map>
+#include <cctype>
 #include <mutex>
 #include <set>
 #include <sstream>

@@ -538,8 +538,8 @@ void writeSuccessGraph(const std::vector<SuccessCurve>& curves, const SuccessGra
     const auto& c = curves[i];
     s << "<line x1=\"" << px(legend_x) << "\" y1=\"" << px(ly - 4) << "\" x2=\"" << px(legend_x + 28) << "\" y2=\""
       << px(ly - 4) << "\" stroke=\"" << colour(i) << "\" stroke-width=\"2.2\"/>\n"
-      << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">" << escapeXml(c.label) << " ("
-      << c.solve_times.size() << "/" << c.runs << ")</text>\n";
+      << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">" << escapeXml(c.label) << ": "
+      << c.solve_times.size() << "/" << c.runs << "</text>\n";
   }
   s << "</g>\n</svg>\n";
   writeFile(s.str(), path);

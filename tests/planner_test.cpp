@@ -35,6 +35,7 @@ TEST_P(SolvesOverheadScenario, WithAValidPath) {
   settings.seed = c.seed;
   settings.threads = c.threads;
   settings.time_limit_s = 120;
+  settings.use_scenario_overrides = false;  // the paper's defaults, as in its benchmarks
   const engine::Result result = engine::solve(problem, settings);
   ASSERT_EQ(result.status, engine::Status::Exact) << result.message;
   const engine::PathCheck check = engine::checkPath(problem, result.path, 0.0001);

@@ -8,7 +8,7 @@
 # scale 4, rpy (1.57, 0, 0), origin (0, 0, -1.5); scenario position (0.55, 0.1, 0.85)). This build
 # has no mesh obstacles yet, so the maze below is a set of axis-aligned boxes that COVER the mesh
 # wherever it meets the disks' slab; a path that is collision-free here is also collision-free
-# against the mesh (the converse need not hold: the boxes are up to ~0.12 m fatter than the walls).
+# against the mesh (the converse need not hold: the boxes are at most ~0.13 m fatter than the walls).
 #
 # How the boxes were made (one-off script, not kept in the repository):
 #   1. Put every mesh vertex in the world: p = position + origin + Rz*Ry*Rx(rpy) * (4 * v).
