@@ -39,6 +39,7 @@ struct SolveOptions {
   std::string output, svg, data_dir;
   std::optional<double> range, goal_bias;
   std::string tree = "scenario", goal_mode = "top-down", selector = "exponential";
+  bool goal_mode_given = false, selector_given = false;
   bool no_section_search = false;
   bool quiet = false;
 };
@@ -70,6 +71,9 @@ int runSolve(const SolveOptions& o) {
   settings.range = o.range;
   settings.goal_bias = o.goal_bias;
   settings.section_search = !o.no_section_search;
+  settings.section_search_set = o.no_section_search;
+  settings.goal_mode_set = o.goal_mode_given;
+  settings.selector_set = o.selector_given;
   if (const std::string error = applyTreeOptions(o.tree, o.goal_mode, o.selector, settings); !error.empty())
     return badInput(error);
   const engine::Result result = engine::solve(problem, settings);
@@ -199,8 +203,8 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--svg", solve.svg, "Write a top-down picture");
   solve_cmd->add_option("--data-dir", solve.data_dir, "Folder that scenario file names resolve against");
   solve_cmd->add_option("--tree", solve.tree, "Fibration tree: scenario | none | decomposition | prioritization");
-  solve_cmd->add_option("--goal-mode", solve.goal_mode, "top-down | bottom-up");
-  solve_cmd->add_option("--selector", solve.selector, "Node selection: exponential | uniform | last-node");
+  auto* goal_mode_opt = solve_cmd->add_option("--goal-mode", solve.goal_mode, "top-down | bottom-up");
+  auto* selector_opt = solve_cmd->add_option("--selector", solve.selector, "Node selection: exponential | uniform | last-node");
   solve_cmd->add_flag("--no-section-search", solve.no_section_search, "Skip the path-section search");
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
 
@@ -247,7 +251,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*solve_cmd) return runSolve(solve);
+    if (*solve_cmd) {
+      solve.goal_mode_given = goal_mode_opt->count() > 0;
+      solve.selector_given = selector_opt->count() > 0;
+      return runSolve(solve);
+    }
     if (*list_cmd) return runList();
     if (*tree_cmd) {
       const auto choice = engine::parseTreeChoice(tree_choice);

@@ -3,6 +3,9 @@
 // Heap allocations are counted by replacing operator new in this binary only.
 #include <benchmark/benchmark.h>
 
+// The counting operator new below pairs malloc with free on purpose.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>

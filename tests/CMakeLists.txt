@@ -22,3 +22,5 @@ target_link_libraries(ompl_bridge_test PRIVATE fibtree::engine ${OMPL_LIBRARIES}
 target_include_directories(ompl_bridge_test PRIVATE ${OMPL_INCLUDE_DIRS})
 fibtree_test(maze_coverage_test maze_coverage_test.cpp)
 fibtree_test(bench_test bench_test.cpp)
+fibtree_test(fibration_test fibration_test.cpp)
+target_include_directories(fibration_test PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)

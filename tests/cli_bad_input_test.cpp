@@ -158,4 +158,54 @@ TEST_F(BadInput, CheckRejectsAResultWithoutPath) {
   expectBadInput("check " + write(kValid) + " " + result.string(), result.string(), "path");
 }
 
+// A three-robot scenario with a tree; tests break its projections.
+const char* kTree = R"(name: TreeProbe
+obstacles: {}
+robots:
+  All: {name: MultiRobot, robots: [Pair, C], root: True}
+  Pair: {name: MultiRobot, robots: [A, B]}
+  A: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
+  B: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
+  C: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
+  Cube: {name: CubeRobot, lower_limits: [-5, -5], upper_limits: [5, 5]}
+projections:
+  First: {name: ProjectionMultiRobot, parent: All, children: [Pair]}
+  Second: {name: ProjectionMultiRobot, parent: Pair, children: [A]}
+problem:
+  start: {type: joint, config: [-3, -3, -3, 0, -3, 3]}
+  goal: {type: joint, config: [3, -3, 3, 0, 3, 3], threshold: 0.5}
+)";
+
+TEST_F(BadInput, TheValidTreeSolves) {
+  const CliRun run = runCli("solve " + write(kTree) + " --time-limit 30 --seed 2 --quiet");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+TEST_F(BadInput, ProjectionChildrenThatDoNotMatchTheParentsRobots) {
+  const std::string f = write(replace(kTree, "parent: All, children: [Pair]", "parent: All, children: [A, B, C]"));
+  expectBadInput("solve " + f, f, "projections.First.children");
+}
+
+TEST_F(BadInput, ProjectionsFormingACycle) {
+  const std::string f = write(replace(kTree, "parent: Pair, children: [A]", "parent: Pair, children: [All]"));
+  expectBadInput("solve " + f, f, "projections.Second");
+}
+
+TEST_F(BadInput, ARobotInTwoParallelBranches) {
+  const std::string f = write(replace(kTree, "parent: Pair, children: [A]", "parent: Pair, children: [A, A]"));
+  expectBadInput("solve " + f, f, "two branches");
+}
+
+TEST_F(BadInput, AFibrationBetweenIncompatibleSpaces) {
+  const std::string f = write(replace(kTree, "parent: Pair, children: [A]", "parent: Pair, children: [Cube]"));
+  expectBadInput("solve " + f, f, "projections.Second.children");
+}
+
+TEST_F(BadInput, AProjectionBelowNoNodeOfTheTree) {
+  const std::string f = write(replace(kTree, "parent: Pair, children: [A]", "parent: Cube, children: [A]"));
+  expectBadInput("solve " + f, f, "projections.Second");
+}
+
+TEST_F(BadInput, UnknownTreeChoice) { expectBadInput("solve " + write(kTree) + " --tree forest", "--tree", "forest"); }
+
 }  // namespace

@@ -71,7 +71,9 @@ TEST_P(SpaceConformance, SatisfiesTheMetricAndInterpolationContract) {
     // Near samples stay within the box radius and in bounds.
     space.sampleUniformNear(rng, a.data(), 0.1, m.data());
     EXPECT_TRUE(space.satisfiesBounds(m.data()));
-    if (space.metric() == Metric::LInfinity) EXPECT_LE(space.distance(a.data(), m.data()), 0.1 + 1e-9);
+    if (space.metric() == Metric::LInfinity) {
+      EXPECT_LE(space.distance(a.data(), m.data()), 0.1 + 1e-9);
+    }
   }
 }
 

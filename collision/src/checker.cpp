@@ -228,3 +228,21 @@ bool MotionValidator::checkMotion(const double* a, const double* b, CollisionCon
 }
 
 }  // namespace fibtree::collision
+
+namespace fibtree::collision {
+
+double MotionValidator::validFraction(const double* a, const double* b, CollisionContext& ctx) const {
+  ++ctx.motion_checks;
+  const spaces::Space& space = checker_->space();
+  const int n = segmentCount(a, b, ctx);
+  CollisionContext::Scratch& s = *ctx.scratch_;
+  s.interpolated.resize(space.storageSize());
+  for (int i = 1; i <= n; ++i) {
+    const double t = static_cast<double>(i) / n;
+    space.interpolate(a, b, t, s.interpolated.data());
+    if (!checker_->isValid(s.interpolated.data(), ctx)) return static_cast<double>(i - 1) / n;
+  }
+  return 1.0;
+}
+
+}  // namespace fibtree::collision

@@ -1,9 +1,16 @@
 #include "fibtree/collision/robot.hpp"
 
 #include <array>
+#include <numbers>
 #include <stdexcept>
 
 namespace fibtree::collision {
+namespace {
+
+// The original's MobileCar uses OMPL's default Reeds-Shepp turning radius.
+constexpr double kCarTurningRadius = 1.0;
+
+}  // namespace
 
 RobotModel::RobotModel(std::string type_name, BaseJoint base, double base_z)
     : type_name_(std::move(type_name)), base_(base), base_z_(base_z) {}
@@ -20,13 +27,18 @@ void RobotModel::addLink(std::string name, Shape shape, const Eigen::Isometry3d&
 }
 
 int RobotModel::translationDims() const {
-  return base_ == BaseJoint::Planar || base_ == BaseJoint::PlanarYaw ? 2 : 3;
+  return base_ == BaseJoint::Planar || base_ == BaseJoint::PlanarYaw || base_ == BaseJoint::Car ? 2 : 3;
 }
 
 spaces::Space RobotModel::makeSpace(std::span<const double> lower, std::span<const double> upper, int group) const {
   if (static_cast<int>(lower.size()) != translationDims() || static_cast<int>(upper.size()) != translationDims())
     throw spaces::SpaceError(type_name_ + " takes " + std::to_string(translationDims()) + " translation bounds");
   spaces::Space s;
+  // The car's (x, y, yaw) is one component: its metric and geodesics couple position and heading.
+  if (base_ == BaseJoint::Car) {
+    s.addReedsShepp(lower, upper, kCarTurningRadius, group);
+    return s;
+  }
   s.addReal(lower, upper, group);
   switch (base_) {
     case BaseJoint::PlanarYaw:
@@ -40,7 +52,8 @@ spaces::Space RobotModel::makeSpace(std::span<const double> lower, std::span<con
 Eigen::Vector3d RobotModel::basePosition(const double* q) const {
   switch (base_) {
     case BaseJoint::Planar:
-    case BaseJoint::PlanarYaw: return {q[0], q[1], base_z_};
+    case BaseJoint::PlanarYaw:
+    case BaseJoint::Car: return {q[0], q[1], base_z_};
     default: return {q[0], q[1], q[2] + base_z_};
   }
 }
@@ -49,7 +62,8 @@ Eigen::Isometry3d RobotModel::basePose(const double* q) const {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = basePosition(q);
   switch (base_) {
-    case BaseJoint::PlanarYaw: pose.linear() = Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ()).toRotationMatrix(); break;
+    case BaseJoint::PlanarYaw:
+    case BaseJoint::Car: pose.linear() = Eigen::AngleAxisd(q[2], Eigen::Vector3d::UnitZ()).toRotationMatrix(); break;
     case BaseJoint::SpatialYaw: pose.linear() = Eigen::AngleAxisd(q[3], Eigen::Vector3d::UnitZ()).toRotationMatrix(); break;
     case BaseJoint::Rigid3: pose.linear() = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix(); break;
     default: break;
@@ -66,6 +80,30 @@ RobotModel makeDiskRobot(double radius, double height) {
 RobotModel makeSphereRobot(double radius) {
   RobotModel robot("SphereRobot", BaseJoint::Spatial);
   robot.addLink("sphere", Shape::sphere(radius), Eigen::Isometry3d::Identity());
+  return robot;
+}
+
+RobotModel makeMobileCar() {
+  // The robot frame is the state's pose (x, y, yaw) at z = -0.2: the original replaces the URDF's
+  // root joint origin, its rpy included, by this pure z offset. The chassis frame is 0.05 above.
+  RobotModel robot("MobileCar", BaseJoint::Car, -0.2);
+  const Eigen::Vector3d chassis(0.0, 0.0, 0.05);
+  auto at = [&](const Eigen::Vector3d& p) {
+    Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+    offset.translation() = chassis + p;
+    return offset;
+  };
+  robot.addLink("chassis", Shape::box({0.5, 0.3, 0.2}), at({0.0, 0.0, 0.1}));
+  // The collision spoiler (the visual one sits at +0.2 x); upright.
+  robot.addLink("front_spoiler", Shape::cylinder(0.15, 0.2), at({0.4, 0.0, 0.1}));
+  // Wheels: cylinders turned onto the local y axis.
+  const Eigen::Matrix3d wheel_axis = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const std::array<std::array<double, 2>, 4> wheels = {{{0.2, 0.2}, {0.2, -0.2}, {-0.2, 0.2}, {-0.2, -0.2}}};
+  for (std::size_t i = 0; i < wheels.size(); ++i) {
+    Eigen::Isometry3d offset = at({wheels[i][0], wheels[i][1], 0.0});
+    offset.linear() = wheel_axis;
+    robot.addLink("wheel" + std::to_string(i + 1), Shape::cylinder(0.1, 0.08), offset);
+  }
   return robot;
 }
 

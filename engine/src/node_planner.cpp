@@ -96,8 +96,22 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
   if (reached_goal) *reached_goal = false;
   std::size_t added = 0;
   VertexId last = from;
+  std::vector<double> partial;
   for (const auto& q : states) {
-    if (!setup_.motion->checkMotion(store_.state(last), q.data(), ctx)) break;
+    if (!setup_.motion->checkMotion(store_.state(last), q.data(), ctx)) {
+      // Keep the segment's valid part: the section stops at its first invalid state.
+      const double f = setup_.motion->validFraction(store_.state(last), q.data(), ctx);
+      if (f > 0.0) {
+        partial.resize(q.size());
+        space_.interpolate(store_.state(last), q.data(), f, partial.data());
+        const VertexId id = store_.add(partial.data(), last);
+        if (id != kNoVertex) {
+          index_.update();
+          last = id;
+        }
+      }
+      break;
+    }
     const VertexId id = store_.add(q.data(), last);
     if (id == kNoVertex) break;
     index_.update();

@@ -96,8 +96,10 @@ class NodePlanner {
               scheduler::StopToken& stop);
 
   /// Adds the valid prefix of the chain from vertex `from` through `states` (checking each
-  /// segment); returns the last vertex added (`from` if none). Marks the node solved when a
-  /// state lands in the goal region, and then reports true through `reached_goal`.
+  /// segment; of the first invalid segment, its valid part up to the last valid checked state);
+  /// returns the last vertex added (`from` if none). Marks the node solved when a state lands in
+  /// the goal region, and then reports true through `reached_goal`. `valid_count` counts the
+  /// chain states reached in full.
   VertexId addChain(VertexId from, const std::vector<std::vector<double>>& states, collision::CollisionContext& ctx,
                     bool* reached_goal, std::size_t* valid_count = nullptr);
 

@@ -173,6 +173,13 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
     if (it != problem.planner_overrides.end()) scenario = it->second;
   }
   result.range = settings.range.value_or(scenario.range.value_or(0.2 * problem.space.maxExtent()));
+  // A scenario's goal mode, selector and section-search switch apply unless the caller chose.
+  PlannerSettings effective = settings;
+  if (settings.use_scenario_overrides) {
+    if (scenario.goal_mode && !settings.goal_mode_set) effective.goal_mode = *parseGoalMode(*scenario.goal_mode);
+    if (scenario.selector && !settings.selector_set) effective.selector = *parseSelector(*scenario.selector);
+    if (scenario.section_search && !settings.section_search_set) effective.section_search = *scenario.section_search;
+  }
   result.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(0.05));
   if (settings.planner == PlannerKind::OmplRrt) {
     detail::solveWithOmplRrt(problem, settings, result.range, result.goal_bias, motion, stop, result);
@@ -185,7 +192,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
       result.message = std::string("fibration tree: ") + e.what();
       return result;
     }
-    detail::runFibrationRrt(problem, tree, settings, result.range, result.goal_bias, stop, result);
+    detail::runFibrationRrt(problem, tree, effective, result.range, result.goal_bias, stop, result);
   } else {
     NodeSetup setup;
     setup.motion = motion;

@@ -161,8 +161,10 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
     for (double s : size)
       if (!(s > 0)) r.fail("size", "cube sizes must be > 0");
     model = std::make_shared<collision::RobotModel>(collision::makeCubeRobot(vec3(size)));
+  } else if (type == "MobileCar") {
+    model = std::make_shared<collision::RobotModel>(collision::makeMobileCar());
   } else {
-    r.fail("name", "unknown robot type '" + type + "' (this build knows DiskRobot, SphereRobot, CubeRobot, MultiRobot)");
+    r.fail("name", "unknown robot type '" + type + "' (this build knows DiskRobot, SphereRobot, CubeRobot, MobileCar, MultiRobot)");
   }
   const int dims = model->translationDims();
   const auto lower = r.numbers("lower_limits", dims);
@@ -399,6 +401,16 @@ void loadPlannerSettings(const Reader& root, Problem& problem) {
       o.goal_bias = r.number("goal_bias");
       if (!(*o.goal_bias >= 0 && *o.goal_bias <= 1)) r.fail("goal_bias", "must be in [0, 1]");
     }
+    if (r.has("goal_mode")) {
+      o.goal_mode = r.text("goal_mode");
+      if (*o.goal_mode != "top-down" && *o.goal_mode != "bottom-up") r.fail("goal_mode", "expected top-down or bottom-up");
+    }
+    if (r.has("selector_function_type")) {
+      o.selector = r.text("selector_function_type");
+      if (*o.selector != "exponential" && *o.selector != "uniform" && *o.selector != "last_level" && *o.selector != "last-node")
+        r.fail("selector_function_type", "expected exponential, uniform or last_level");
+    }
+    if (r.has("use_section_search")) o.section_search = r.flag("use_section_search", true);
     // The original's names: FibrationRrt* is Fibration-RRT, RRT is the flat RRT (ours and OMPL's).
     if (name.rfind("FibrationRrt", 0) == 0) {
       problem.planner_overrides["fibration-rrt"] = o;

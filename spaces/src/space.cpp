@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "reeds_shepp.hpp"
+
 namespace fibtree::spaces {
 namespace {
 
@@ -90,6 +92,7 @@ Space& Space::addReal(std::span<const double> lower, std::span<const double> upp
   }
   const int n = static_cast<int>(lower.size());
   components_.push_back({ComponentKind::Real, storage_, n, n, group});
+  curves_.push_back(nullptr);
   lower_.insert(lower_.end(), lower.begin(), lower.end());
   upper_.insert(upper_.end(), upper.begin(), upper.end());
   finish();
@@ -98,6 +101,7 @@ Space& Space::addReal(std::span<const double> lower, std::span<const double> upp
 
 Space& Space::addSO2(int group) {
   components_.push_back({ComponentKind::SO2, storage_, 1, 1, group});
+  curves_.push_back(nullptr);
   lower_.push_back(-kPi);
   upper_.push_back(kPi);
   finish();
@@ -106,10 +110,30 @@ Space& Space::addSO2(int group) {
 
 Space& Space::addSO3(int group) {
   components_.push_back({ComponentKind::SO3, storage_, 4, 3, group});
+  curves_.push_back(nullptr);
   for (int i = 0; i < 4; ++i) {
     lower_.push_back(-1.0);
     upper_.push_back(1.0);
   }
+  finish();
+  return *this;
+}
+
+Space& Space::addReedsShepp(std::span<const double> lower_xy, std::span<const double> upper_xy,
+                            double turning_radius, int group) {
+  if (lower_xy.size() != 2 || upper_xy.size() != 2)
+    throw SpaceError("Reeds-Shepp component: needs two lower and two upper bounds (x, y)");
+  for (std::size_t i = 0; i < 2; ++i) {
+    if (!std::isfinite(lower_xy[i]) || !std::isfinite(upper_xy[i]))
+      throw SpaceError("Reeds-Shepp component: bounds must be finite");
+    if (lower_xy[i] > upper_xy[i]) throw SpaceError("Reeds-Shepp component: lower bound above upper bound");
+  }
+  if (!(turning_radius > 0.0) || !std::isfinite(turning_radius))
+    throw SpaceError("Reeds-Shepp component: turning radius must be positive and finite");
+  components_.push_back({ComponentKind::ReedsShepp, storage_, 3, 3, group});
+  curves_.push_back(std::make_shared<const detail::ReedsSheppCurves>(turning_radius));
+  lower_.insert(lower_.end(), {lower_xy[0], lower_xy[1], -kPi});
+  upper_.insert(upper_.end(), {upper_xy[0], upper_xy[1], kPi});
   finish();
   return *this;
 }
@@ -121,6 +145,7 @@ Space& Space::append(const Space& other, int group_offset) {
     copy.group = c.group + group_offset;
     components_.push_back(copy);
   }
+  curves_.insert(curves_.end(), other.curves_.begin(), other.curves_.end());  // shared, never copied
   lower_.insert(lower_.end(), other.lower_.begin(), other.lower_.end());
   upper_.insert(upper_.end(), other.upper_.begin(), other.upper_.end());
   finish();
@@ -165,12 +190,18 @@ void Space::finish() {
       for (int i = 0; i < c.size; ++i) euclidean_axes_.push_back(c.offset + i);
     } else {
       all_real_ = false;
+      // A car's curve is at least as long as the chord between its positions; the yaw bounds nothing.
+      if (c.kind == ComponentKind::ReedsShepp) {
+        euclidean_axes_.push_back(c.offset);
+        euclidean_axes_.push_back(c.offset + 1);
+      }
     }
   }
   // Extents: L-infinity takes the largest per-DoF range, L2 the diagonal; a rotation spans pi.
   group_extent_.assign(group_count_, 0.0);
   double max_term = 0.0, sum_squares = 0.0;
-  for (const Component& c : components_) {
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
     double group_sq = 0.0;
     if (c.kind == ComponentKind::Real) {
       for (int i = 0; i < c.size; ++i) {
@@ -178,6 +209,13 @@ void Space::finish() {
         max_term = std::max(max_term, side);
         group_sq += side * side;
       }
+    } else if (c.kind == ComponentKind::ReedsShepp) {
+      // Box diagonal plus a half turn: the scale of the longest curves (a car turning round in place
+      // drives about pi x its radius).
+      const double extent = std::hypot(upper_[c.offset] - lower_[c.offset], upper_[c.offset + 1] - lower_[c.offset + 1]) +
+                            kPi * curves_[k]->turningRadius();
+      max_term = std::max(max_term, extent);
+      group_sq = extent * extent;
     } else {
       max_term = std::max(max_term, kPi);
       group_sq = kPi * kPi;
@@ -204,7 +242,8 @@ double Space::distance(const double* a, const double* b) const {
     return std::sqrt(s);
   }
   double m = 0.0, s = 0.0;
-  for (const Component& c : components_) {
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
     const double* pa = a + c.offset;
     const double* pb = b + c.offset;
     switch (c.kind) {
@@ -215,6 +254,12 @@ double Space::distance(const double* a, const double* b) const {
           s += d * d;
         }
         break;
+      case ComponentKind::ReedsShepp: {  // the curve length is the car's single term
+        const double d = curves_[k]->distance(pa, pb);
+        m = std::max(m, d);
+        s += d * d;
+        break;
+      }
       case ComponentKind::SO2: {
         const double d = angleBetween(pa[0], pb[0]);
         m = std::max(m, d);
@@ -234,7 +279,8 @@ double Space::distance(const double* a, const double* b) const {
 
 void Space::groupDisplacement(const double* a, const double* b, double* out) const {
   std::fill(out, out + group_count_, 0.0);
-  for (const Component& c : components_) {
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
     const double* pa = a + c.offset;
     const double* pb = b + c.offset;
     double sq = 0.0;
@@ -242,6 +288,11 @@ void Space::groupDisplacement(const double* a, const double* b, double* out) con
       case ComponentKind::Real:
         for (int i = 0; i < c.size; ++i) sq += (pa[i] - pb[i]) * (pa[i] - pb[i]);
         break;
+      case ComponentKind::ReedsShepp: {  // the car sweeps its curve, not the chord
+        const double d = curves_[k]->distance(pa, pb);
+        sq = d * d;
+        break;
+      }
       case ComponentKind::SO2: {
         const double d = angleBetween(pa[0], pb[0]);
         sq = d * d;
@@ -262,13 +313,17 @@ void Space::interpolate(const double* a, const double* b, double t, double* out)
     for (int i = 0; i < storage_; ++i) out[i] = a[i] + t * (b[i] - a[i]);
     return;
   }
-  for (const Component& c : components_) {
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
     const double* pa = a + c.offset;
     const double* pb = b + c.offset;
     double* po = out + c.offset;
     switch (c.kind) {
       case ComponentKind::Real:
         for (int i = 0; i < c.size; ++i) po[i] = pa[i] + t * (pb[i] - pa[i]);
+        break;
+      case ComponentKind::ReedsShepp:
+        curves_[k]->interpolate(pa, pb, t, po);
         break;
       case ComponentKind::SO2:
         po[0] = t >= 1.0 ? pb[0] : wrapAngle(pa[0] + t * wrapAngle(pb[0] - pa[0]));
@@ -293,6 +348,10 @@ void Space::sampleUniform(Rng& rng, double* out) const {
       case ComponentKind::SO2:
         po[0] = rng.uniform(-kPi, kPi);
         break;
+      case ComponentKind::ReedsShepp:
+        for (int i = 0; i < 2; ++i) po[i] = rng.uniform(lower_[c.offset + i], upper_[c.offset + i]);
+        po[2] = rng.uniform(-kPi, kPi);
+        break;
       case ComponentKind::SO3: {  // Shoemake's uniform quaternion
         const double u1 = rng.uniform01(), u2 = rng.uniform(0, 2 * kPi), u3 = rng.uniform(0, 2 * kPi);
         const double r1 = std::sqrt(1.0 - u1), r2 = std::sqrt(u1);
@@ -307,7 +366,8 @@ void Space::sampleUniform(Rng& rng, double* out) const {
 }
 
 void Space::sampleUniformNear(Rng& rng, const double* center, double radius, double* out) const {
-  for (const Component& c : components_) {
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
     const double* pc = center + c.offset;
     double* po = out + c.offset;
     switch (c.kind) {
@@ -318,6 +378,17 @@ void Space::sampleUniformNear(Rng& rng, const double* center, double radius, dou
           po[i] = lo <= hi ? rng.uniform(lo, hi) : std::clamp(pc[i], lower_[c.offset + i], upper_[c.offset + i]);
         }
         break;
+      case ComponentKind::ReedsShepp: {
+        for (int i = 0; i < 2; ++i) {
+          const double lo = std::max(lower_[c.offset + i], pc[i] - radius);
+          const double hi = std::min(upper_[c.offset + i], pc[i] + radius);
+          po[i] = lo <= hi ? rng.uniform(lo, hi) : std::clamp(pc[i], lower_[c.offset + i], upper_[c.offset + i]);
+        }
+        // Turning by an angle drives at least angle x radius, so a curve of `radius` turns at most this.
+        const double turn = std::min(radius / curves_[k]->turningRadius(), kPi);
+        po[2] = wrapAngle(pc[2] + rng.uniform(-turn, turn));
+        break;
+      }
       case ComponentKind::SO2:
         po[0] = wrapAngle(pc[0] + rng.uniform(-radius, radius));
         break;
@@ -354,6 +425,11 @@ bool Space::satisfiesBounds(const double* q) const {
       case ComponentKind::SO2:
         if (!(p[0] >= -kPi && p[0] <= kPi)) return false;
         break;
+      case ComponentKind::ReedsShepp:
+        for (int i = 0; i < 2; ++i)
+          if (!(p[i] >= lower_[c.offset + i] && p[i] <= upper_[c.offset + i])) return false;
+        if (!(p[2] >= -kPi && p[2] <= kPi)) return false;
+        break;
       case ComponentKind::SO3: {
         const double n = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3];
         if (!(std::abs(n - 1.0) < 1e-9)) return false;
@@ -373,6 +449,10 @@ void Space::enforceBounds(double* q) const {
         break;
       case ComponentKind::SO2:
         p[0] = wrapAngle(p[0]);
+        break;
+      case ComponentKind::ReedsShepp:
+        for (int i = 0; i < 2; ++i) p[i] = std::clamp(p[i], lower_[c.offset + i], upper_[c.offset + i]);
+        p[2] = wrapAngle(p[2]);
         break;
       case ComponentKind::SO3:
         normalizeQuaternion(p);
@@ -394,6 +474,9 @@ void Space::fromConfig(std::span<const double> config, double* out) const {
         break;
       case ComponentKind::SO2:
         po[0] = config[k++];
+        break;
+      case ComponentKind::ReedsShepp:  // (x, y, yaw) as stored
+        for (int i = 0; i < 3; ++i) po[i] = config[k++];
         break;
       case ComponentKind::SO3: {
         const double yaw = config[k], pitch = config[k + 1], roll = config[k + 2];
@@ -421,6 +504,9 @@ void Space::toConfig(const double* q, double* out) const {
         break;
       case ComponentKind::SO2:
         out[k++] = p[0];
+        break;
+      case ComponentKind::ReedsShepp:
+        for (int i = 0; i < 3; ++i) out[k++] = p[i];
         break;
       case ComponentKind::SO3: {
         const double w = p[0], x = p[1], y = p[2], z = p[3];
@@ -454,6 +540,12 @@ std::string Space::describe() const {
       case ComponentKind::Real: out << "R^" << c.size; break;
       case ComponentKind::SO2: out << "SO(2)"; break;
       case ComponentKind::SO3: out << "SO(3)"; break;
+      case ComponentKind::ReedsShepp: {
+        out << "RS(2)";
+        const double rho = curves_[i]->turningRadius();
+        if (rho != 1.0) out << "[r=" << rho << "]";
+        break;
+      }
     }
   }
   return out.str();

@@ -80,6 +80,9 @@ class MotionValidator {
 
   /// True when every checked state of the segment a -> b is valid; `a` is assumed valid.
   bool checkMotion(const double* a, const double* b, CollisionContext& ctx) const;
+  /// Walks a -> b from `a` in order and returns the largest fraction up to which every checked
+  /// state is valid (1 when the whole segment is); `a` is assumed valid.
+  double validFraction(const double* a, const double* b, CollisionContext& ctx) const;
   /// Number of sub-segments checkMotion cuts a -> b into.
   int segmentCount(const double* a, const double* b, CollisionContext& ctx) const;
 

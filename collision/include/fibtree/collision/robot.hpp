@@ -17,6 +17,7 @@ enum class BaseJoint {
   Spatial,    ///< (x, y, z): R^3
   SpatialYaw, ///< (x, y, z, yaw): R^3 x SO(2)
   Rigid3,     ///< (x, y, z, quaternion): SE(3)
+  Car,        ///< (x, y, yaw) on Reeds-Shepp curves (turning radius 1)
 };
 
 struct Link {
@@ -60,6 +61,9 @@ class RobotModel {
 RobotModel makeDiskRobot(double radius = 1.0, double height = 0.3);
 /// SphereRobot: a sphere at (x, y, z) (default r 0.01).
 RobotModel makeSphereRobot(double radius = 0.01);
+/// MobileCar: the original's car (chassis, front spoiler, four wheels; primitives), driving on
+/// Reeds-Shepp curves of turning radius 1; its frame sits 0.2 below the state's (x, y).
+RobotModel makeMobileCar();
 /// CubeRobot: an SE(2) box with its bottom at z = 0.
 RobotModel makeCubeRobot(const Eigen::Vector3d& size);
 

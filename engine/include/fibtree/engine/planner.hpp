@@ -64,6 +64,8 @@ struct PlannerSettings {
   int side_step_depth = 5;             ///< ... and how deep they recurse
   int side_step_fiber_tries = 10;      ///< fiber samples per side step
   int max_permutations = 10;           ///< parallel section search: robot orders tried
+  /// Set when the caller chose these explicitly: the scenario's planner_settings then yield.
+  bool goal_mode_set = false, selector_set = false, section_search_set = false;
 };
 
 struct NodeStats {

@@ -27,6 +27,9 @@ struct RobotInstance {
 struct ScenarioPlannerOverrides {
   std::optional<double> range;
   std::optional<double> goal_bias;
+  std::optional<std::string> goal_mode;  ///< "top-down" | "bottom-up"
+  std::optional<std::string> selector;   ///< "exponential" | "uniform" | "last-node"
+  std::optional<bool> section_search;
 };
 
 struct Problem {

@@ -1,14 +1,16 @@
 #pragma once
-// State spaces as values: products of bounded R^n, SO(2) and SO(3) components.
+// State spaces as values: products of bounded R^n, SO(2), SO(3) and Reeds-Shepp car components.
 //
 // A state is a flat array of `storageSize()` doubles owned by the caller; no space allocates per state.
 // Threading: a Space is immutable after it is built; every const member may be called from any thread.
+// Reeds-Shepp components share one immutable OMPL solver between copies (const calls, no state).
 //
 // Contract (tests/space_conformance_test.cpp checks it for every space):
 //   distance(q, q) == 0, distance(a, b) == distance(b, a), triangle inequality,
 //   interpolate(a, b, 0) == a, interpolate(a, b, 1) == b (up to angle normalisation),
 //   sampleUniform lands inside the bounds, enforceBounds(q) makes satisfiesBounds(q) true.
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <span>
 #include <string>
@@ -18,6 +20,10 @@
 
 namespace fibtree::spaces {
 
+namespace detail {
+class ReedsSheppCurves;  // spaces/src/reeds_shepp.hpp; keeps OMPL out of this header
+}
+
 /// Which metric a space measures with. L-infinity is the paper's: the largest displacement of any
 /// DoF of any robot, a rotation counting by its angle. L2 combines the same per-DoF terms by sqrt of sum.
 enum class Metric { LInfinity, L2 };
@@ -26,6 +32,7 @@ enum class ComponentKind {
   Real,  ///< bounded R^n, storage n
   SO2,   ///< planar rotation, one angle in [-pi, pi], storage 1
   SO3,   ///< spatial rotation, unit quaternion (w, x, y, z), storage 4, DoF 3
+  ReedsShepp,  ///< a car (x, y, yaw) whose distance and geodesics are Reeds-Shepp curves, storage 3
 };
 
 struct Component {
@@ -51,6 +58,9 @@ class Space {
   Space& addReal(std::span<const double> lower, std::span<const double> upper, int group = 0);
   Space& addSO2(int group = 0);
   Space& addSO3(int group = 0);
+  /// Appends a Reeds-Shepp car: (x, y) bounded, yaw in [-pi, pi], curves of `turning_radius`.
+  Space& addReedsShepp(std::span<const double> lower_xy, std::span<const double> upper_xy, double turning_radius,
+                       int group = 0);
   /// Appends all components of `other`, shifting its groups by `group_offset`.
   Space& append(const Space& other, int group_offset = 0);
   Space& setMetric(Metric metric);
@@ -65,7 +75,8 @@ class Space {
   Metric metric() const { return metric_; }
   const std::vector<Component>& components() const { return components_; }
   int groupCount() const { return group_count_; }
-  /// Storage indices of Real components: the axes on which box bounds are valid lower bounds.
+  /// Storage indices of Real components and of cars' (x, y): the axes on which box bounds are valid
+  /// lower bounds (a car's curve is at least as long as the straight line between its positions).
   const std::vector<int>& euclideanAxes() const { return euclidean_axes_; }
   /// Lower/upper bound of storage axis i (Real axes only; angles report [-pi, pi], quaternions [-1, 1]).
   double lowerBound(int axis) const { return lower_[axis]; }
@@ -75,9 +86,10 @@ class Space {
   double distance(const double* a, const double* b) const;
   /// The largest distance between two states of the space under its metric.
   double maxExtent() const { return max_extent_; }
-  /// Per-group Euclidean displacement (rotations by angle): out[g] for g < groupCount().
+  /// Per-group Euclidean displacement (rotations by angle, cars by curve length): out[g] for g < groupCount().
   void groupDisplacement(const double* a, const double* b, double* out) const;
-  /// Largest extent of each group's own subspace (diagonal of its box, pi per rotation).
+  /// Largest extent of each group's own subspace (diagonal of its box, pi per rotation; a car adds
+  /// pi x its turning radius to its box diagonal).
   const std::vector<double>& groupExtents() const { return group_extent_; }
 
   // ---- geometry -------------------------------------------------------------------------------
@@ -103,6 +115,8 @@ class Space {
   void finish();
 
   std::vector<Component> components_;
+  /// Parallel to components_: the curves of a ReedsShepp component, null for the others.
+  std::vector<std::shared_ptr<const detail::ReedsSheppCurves>> curves_;
   std::vector<double> lower_, upper_;
   std::vector<int> euclidean_axes_;
   std::vector<double> group_extent_;
