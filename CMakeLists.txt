@@ -25,6 +25,8 @@ find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
 
 # Usage requirements shared by every fibtree target (no global flags).
 add_library(fibtree_options INTERFACE)

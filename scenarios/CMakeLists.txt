@@ -1,5 +1,6 @@
-add_library(fibtree_scenarios src/loader.cpp src/catalogue.cpp)
+add_library(fibtree_scenarios src/loader.cpp src/catalogue.cpp src/urdf_import.cpp)
 add_library(fibtree::scenarios ALIAS fibtree_scenarios)
 target_include_directories(fibtree_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(fibtree_scenarios PRIVATE FIBTREE_SCENARIO_DIR="${FIBTREE_SCENARIO_DIR}")
-target_link_libraries(fibtree_scenarios PUBLIC fibtree::engine PRIVATE yaml-cpp fibtree_options)
+target_link_libraries(fibtree_scenarios PUBLIC fibtree::engine PRIVATE yaml-cpp assimp::assimp ${urdfdom_LIBRARIES} fibtree_options)
+target_include_directories(fibtree_scenarios PRIVATE ${urdfdom_INCLUDE_DIRS})

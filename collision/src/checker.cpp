@@ -246,3 +246,24 @@ double MotionValidator::validFraction(const double* a, const double* b, Collisio
 }
 
 }  // namespace fibtree::collision
+
+namespace fibtree::collision {
+
+std::vector<RobotPlacement> inflateForResolution(const spaces::Space& space, const std::vector<RobotPlacement>& robots,
+                                                 double resolution_fraction, double scale) {
+  std::vector<RobotPlacement> out;
+  const auto& extents = space.groupExtents();
+  for (const RobotPlacement& r : robots) {
+    // The robot's group: the component that holds its first coordinate.
+    int group = 0;
+    for (const auto& c : space.components())
+      if (r.state_offset >= c.offset && r.state_offset < c.offset + c.size) group = c.group;
+    const double step = resolution_fraction * extents[group];
+    const double sweep = r.model->rotates() ? 1.0 + r.model->boundingRadius() : 1.0;
+    const double margin = 0.5 * step * sweep * scale;
+    out.push_back({margin > 0.0 ? std::make_shared<RobotModel>(r.model->inflated(margin)) : r.model, r.state_offset});
+  }
+  return out;
+}
+
+}  // namespace fibtree::collision

@@ -26,6 +26,25 @@ void RobotModel::addLink(std::string name, Shape shape, const Eigen::Isometry3d&
   links_.push_back(std::move(link));
 }
 
+RobotModel RobotModel::inflated(double margin) const {
+  RobotModel out(type_name_, base_, base_z_);
+  for (const Link& link : links_) {
+    Shape shape = link.shape;
+    switch (shape.type) {
+      case Shape::Type::Box: shape.box_size.array() += 2.0 * margin; break;
+      case Shape::Type::Cylinder:
+      case Shape::Type::Capsule:
+        shape.radius += margin;
+        shape.length += 2.0 * margin;
+        break;
+      case Shape::Type::Sphere: shape.radius += margin; break;
+      case Shape::Type::Mesh: break;
+    }
+    out.addLink(link.name, std::move(shape), link.offset);
+  }
+  return out;
+}
+
 int RobotModel::translationDims() const {
   return base_ == BaseJoint::Planar || base_ == BaseJoint::PlanarYaw || base_ == BaseJoint::Car ? 2 : 3;
 }

@@ -14,9 +14,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& problem, const FibrationNode& node) {
+std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& problem, const FibrationNode& node,
+                                                              const PlannerSettings& settings) {
   std::vector<collision::RobotPlacement> placements;
   for (std::size_t r = 0; r < node.robots.size(); ++r) placements.push_back({node.robots[r].model, node.state_offsets[r]});
+  if (settings.safety_margin && settings.margin_scale > 0.0)
+    placements = collision::inflateForResolution(node.space, placements, settings.motion_resolution_fraction,
+                                                 settings.margin_scale);
   return std::make_shared<collision::ValidityChecker>(node.space, problem.world, std::move(placements), true);
 }
 
@@ -41,7 +45,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
     max_state = std::max(max_state, node.space.storageSize());
-    auto checker = nodeChecker(problem, node);
+    auto checker = nodeChecker(problem, node, settings);
     auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
     std::vector<const NodePlanner*> children;
     for (int c : node.children) children.push_back(planners[c].get());

@@ -156,16 +156,38 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
                                   std::min(settings.time_limit_s, 1e9)));
   if (deadline < stop.deadline()) stop.setDeadline(deadline);
 
-  auto checker = problem.makeChecker();
-  auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
+  const auto exact = problem.makeChecker();
   for (const auto* which : {&problem.start, &problem.goal}) {
-    const std::string why = checker->explainInvalid(which->data());
+    const std::string why = exact->explainInvalid(which->data());
     if (!why.empty()) {
       result.status = Status::InvalidInput;
       result.message = std::string(which == &problem.start ? "start" : "goal") + " is invalid: " + why;
       return result;
     }
   }
+  // Planners check grown robots so that their discrete checks hold continuously; a start or goal
+  // closer to an obstacle than the margin gets a smaller margin (down to none), never a refusal.
+  PlannerSettings planning = settings;
+  std::shared_ptr<const collision::ValidityChecker> checker = exact;
+  if (settings.safety_margin) {
+    std::vector<collision::RobotPlacement> placements;
+    for (const RobotInstance& r : problem.robots) placements.push_back({r.model, r.state_offset});
+    planning.margin_scale = 0.0;
+    for (double scale : {1.0, 0.5, 0.25}) {
+      auto grown = std::make_shared<collision::ValidityChecker>(
+          problem.space, problem.world,
+          collision::inflateForResolution(problem.space, placements, settings.motion_resolution_fraction, scale));
+      if (grown->explainInvalid(problem.start.data()).empty() && grown->explainInvalid(problem.goal.data()).empty()) {
+        checker = grown;
+        planning.margin_scale = scale;
+        break;
+      }
+    }
+    if (planning.margin_scale < 1.0)
+      result.message = "start or goal lies within the planners' safety margin: margin scaled to " +
+                       std::to_string(planning.margin_scale);
+  }
+  auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
   // Precedence: explicit settings, then the scenario's planner_settings, then the paper's defaults.
   ScenarioPlannerOverrides scenario;
   if (settings.use_scenario_overrides) {
@@ -174,7 +196,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
   }
   result.range = settings.range.value_or(scenario.range.value_or(0.2 * problem.space.maxExtent()));
   // A scenario's goal mode, selector and section-search switch apply unless the caller chose.
-  PlannerSettings effective = settings;
+  PlannerSettings effective = planning;
   if (settings.use_scenario_overrides) {
     if (scenario.goal_mode && !settings.goal_mode_set) effective.goal_mode = *parseGoalMode(*scenario.goal_mode);
     if (scenario.selector && !settings.selector_set) effective.selector = *parseSelector(*scenario.selector);
@@ -182,7 +204,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
   }
   result.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(0.05));
   if (settings.planner == PlannerKind::OmplRrt) {
-    detail::solveWithOmplRrt(problem, settings, result.range, result.goal_bias, motion, stop, result);
+    detail::solveWithOmplRrt(problem, planning, result.range, result.goal_bias, motion, stop, result);
   } else if (settings.planner == PlannerKind::FibrationRrt) {
     FibrationTree tree;
     try {

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "urdf_import.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -101,7 +103,20 @@ Eigen::Isometry3d translation(const Eigen::Vector3d& t) {
   return pose;
 }
 
-void loadObstacles(const Reader& root, collision::World& world) {
+// A file a scenario names: absolute, or under --data-dir, or under the first folder above the
+// scenario's own that holds it (the original resolves against data/, two levels up).
+fs::path resolveDataFile(const std::string& file, const std::string& data_dir, const std::string& scenario) {
+  if (fs::path(file).is_absolute()) return file;
+  if (!data_dir.empty()) return fs::path(data_dir) / file;
+  std::error_code ec;
+  for (fs::path dir = fs::absolute(fs::path(scenario), ec).parent_path(); !dir.empty(); dir = dir.parent_path()) {
+    if (fs::exists(dir / file, ec)) return dir / file;
+    if (dir == dir.parent_path()) break;
+  }
+  return fs::absolute(fs::path(scenario), ec).parent_path() / file;
+}
+
+void loadObstacles(const Reader& root, collision::World& world, const std::string& data_dir) {
   if (!root.has("obstacles")) return;  // the original requires the key but allows it empty
   const YAML::Node obstacles = root.node()["obstacles"];
   if (!obstacles.IsMap()) root.fail("obstacles", "expected a map of obstacles");
@@ -123,8 +138,21 @@ void loadObstacles(const Reader& root, collision::World& world) {
       const auto size = o.numbers("size", 2);
       if (!(size[0] > 0 && size[1] > 0)) o.fail("size", "cylinder radius and height must be > 0");
       world.add(name, collision::Shape::cylinder(size[0], size[1]), translation(vec3(o.numbers("position", 3))));
-    } else if (type == "urdf" || type == "robot") {
-      o.fail("type", "obstacle type '" + type + "' needs URDF/mesh support, which this build does not have yet");
+    } else if (type == "urdf") {
+      // A fixed URDF: its root placed at `position` (the original replaces the root transform).
+      const std::string file = o.text("filename");
+      const fs::path path = resolveDataFile(file, data_dir, root.file());
+      const Eigen::Isometry3d at = translation(o.has("position") ? vec3(o.numbers("position", 3)) : Eigen::Vector3d::Zero());
+      std::vector<detail::PlacedShape> shapes;
+      try {
+        shapes = detail::importUrdfCollision(path.string());
+      } catch (const detail::ImportError& e) {
+        o.fail("filename", e.what());
+      }
+      if (shapes.empty()) o.fail("filename", path.string() + ": the URDF has no collision geometry");
+      for (auto& s : shapes) world.add(name + "/" + s.link, std::move(s.shape), at * s.pose);
+    } else if (type == "robot") {
+      o.fail("type", "moving obstacles (type robot) need time-based robots, which this build does not have yet");
     } else {
       o.fail("type", "unknown obstacle type '" + type + "' (known: floor, box, cylinder, urdf, robot)");
     }
@@ -424,7 +452,6 @@ void loadPlannerSettings(const Reader& root, Problem& problem) {
 }
 
 Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptions& options) {
-  (void)options;
   const Reader root(file, doc, "");
   if (!doc.IsMap()) throw ScenarioError(file, "(document)", "expected a YAML map with robots, obstacles and problem");
   Problem p;
@@ -432,7 +459,7 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
   p.name = root.has("name") ? root.text("name") : fs::path(file).stem().string();
 
   auto world = std::make_shared<collision::World>();
-  loadObstacles(root, *world);
+  loadObstacles(root, *world, options.data_dir);
   p.world = world;
 
   const auto entries = loadRobots(root);
@@ -490,9 +517,7 @@ Problem loadFile(const std::string& path, const LoadOptions& options) {
   if (!in) throw ScenarioError(path, "(file)", "cannot open the scenario file");
   std::stringstream text;
   text << in.rdbuf();
-  LoadOptions resolved = options;
-  if (resolved.data_dir.empty()) resolved.data_dir = fs::absolute(fs::path(path)).parent_path().parent_path().string();
-  return loadText(text.str(), path, resolved);
+  return loadText(text.str(), path, options);
 }
 
 }  // namespace fibtree::scenarios

@@ -37,41 +37,92 @@ class StackSE2 {
   ob::SE2StateSpace::StateType se2_;
 };
 
+Segment fromOmpl(ob::ReedsSheppStateSpace::ReedsSheppPathSegmentType type) {
+  switch (type) {
+    case ob::ReedsSheppStateSpace::RS_LEFT: return Segment::Left;
+    case ob::ReedsSheppStateSpace::RS_STRAIGHT: return Segment::Straight;
+    case ob::ReedsSheppStateSpace::RS_RIGHT: return Segment::Right;
+    case ob::ReedsSheppStateSpace::RS_NOP: break;
+  }
+  return Segment::None;
+}
+
+// How far (in turning radii) a goal may sit off a two-segment curve and still be taken as on it.
+constexpr double kOnCurve = 1e-9;
+
+void consider(Segment first, double first_length, Segment second, double second_length, Curve& best) {
+  const double total = std::abs(first_length) + std::abs(second_length);
+  if (!(total < best.total - 1e-12)) return;  // ties stay with OMPL's answer
+  best = Curve{};
+  best.type[0] = first;
+  best.type[1] = second;
+  best.length[0] = first_length;
+  best.length[1] = second_length;
+  best.total = total;
+}
+
+// The unit car from the origin, heading 0, to (x, y, phi) with one left arc and one straight (in
+// either order, either direction). OMPL's CSC formulas reject these when rounding makes the
+// missing third segment's length -1e-15, so goals lying on an arc-then-straight curve (which is
+// exactly where interpolation puts them) would get a longer detour instead.
+void tryArcAndStraight(double x, double y, double phi, Segment turn, Curve& best) {
+  const double s = std::sin(phi), c = std::cos(phi);
+  {  // arc to heading phi, ending at (sin phi, 1 - cos phi); the rest must run along phi
+    const double dx = x - s, dy = y - (1.0 - c);
+    if (std::abs(-dx * s + dy * c) <= kOnCurve) consider(turn, phi, Segment::Straight, dx * c + dy * s, best);
+  }
+  {  // straight along heading 0, then the arc
+    if (std::abs(y - (1.0 - c)) <= kOnCurve) consider(Segment::Straight, x - s, turn, phi, best);
+  }
+}
+
 }  // namespace
 
 ReedsSheppCurves::ReedsSheppCurves(double turning_radius) : rho_(turning_radius), ompl_(turning_radius) {}
 
-ReedsSheppCurves::Path ReedsSheppCurves::shortest(const double* a, const double* b) const {
+Curve ReedsSheppCurves::shortest(const double* a, const double* b) const {
   const StackSE2 sa(a), sb(b);
-  return ompl_.reedsShepp(sa.get(), sb.get());
+  const ob::ReedsSheppStateSpace::ReedsSheppPath path = ompl_.reedsShepp(sa.get(), sb.get());
+  Curve best;
+  for (int i = 0; i < 5; ++i) {
+    best.type[i] = fromOmpl(path.type_[i]);
+    best.length[i] = path.length_[i];
+  }
+  best.total = path.length();
+  // b in a's frame, in turning radii; right turns are left turns of the mirrored goal.
+  const double c = std::cos(a[2]), s = std::sin(a[2]);
+  const double dx = (b[0] - a[0]) / rho_, dy = (b[1] - a[1]) / rho_;
+  const double x = c * dx + s * dy, y = -s * dx + c * dy, phi = wrapAngle(b[2] - a[2]);
+  tryArcAndStraight(x, y, phi, Segment::Left, best);
+  tryArcAndStraight(x, -y, -phi, Segment::Right, best);
+  return best;
 }
 
-void ReedsSheppCurves::walk(const double* a, const Path& path, double t, double* out) const {
-  using Seg = ob::ReedsSheppStateSpace::ReedsSheppPathSegmentType;
-  // Integrate the unit-radius car from the origin with a's heading; segment lengths are signed
-  // (negative = reversing), and `left` is the arc length still to drive.
-  double left = t * path.length();
+void ReedsSheppCurves::walk(const double* a, const Curve& curve, double t, double* out) const {
+  // Integrate the unit-radius car from the origin with a's heading; `left` is the arc length
+  // still to drive.
+  double left = t * curve.total;
   double x = 0.0, y = 0.0, phi = a[2];
   for (int i = 0; i < 5 && left > 0.0; ++i) {
-    const double len = path.length_[i];
+    const double len = curve.length[i];
     const double v = len < 0.0 ? std::max(-left, len) : std::min(left, len);
     left -= std::abs(v);
-    switch (path.type_[i]) {
-      case Seg::RS_LEFT:  // centre of the turn at heading + 90 degrees
+    switch (curve.type[i]) {
+      case Segment::Left:  // centre of the turn at heading + 90 degrees
         x += std::sin(phi + v) - std::sin(phi);
         y += std::cos(phi) - std::cos(phi + v);
         phi += v;
         break;
-      case Seg::RS_RIGHT:  // centre at heading - 90 degrees
+      case Segment::Right:  // centre at heading - 90 degrees
         x += std::sin(phi) - std::sin(phi - v);
         y += std::cos(phi - v) - std::cos(phi);
         phi -= v;
         break;
-      case Seg::RS_STRAIGHT:
+      case Segment::Straight:
         x += v * std::cos(phi);
         y += v * std::sin(phi);
         break;
-      case Seg::RS_NOP: break;
+      case Segment::None: break;
     }
   }
   out[0] = a[0] + rho_ * x;
@@ -89,9 +140,7 @@ void ReedsSheppCurves::interpolate(const double* a, const double* b, double t, d
     std::copy(a, a + 3, out);
     return;
   }
-  const Path path = shortest(a, b);
-  const double start[3] = {a[0], a[1], a[2]};  // out may alias a
-  walk(start, path, t, out);
+  walk(a, shortest(a, b), t, out);
 }
 
 }  // namespace fibtree::spaces::detail

@@ -71,6 +71,14 @@ class ValidityChecker {
   bool check_robot_pairs_;
 };
 
+/// Safety margins that make discrete motion checks continuous: a robot whose group moves at most
+/// `resolution_fraction` x its extent between two checked states has no point that moves more than
+/// that step (times 1 + its radius when it turns), so growing it by half of that at the checked
+/// states covers every state in between. Paths validated with the grown robots are therefore
+/// valid at any finer resolution with the true ones. `scale` in [0, 1] shrinks the margins.
+std::vector<RobotPlacement> inflateForResolution(const spaces::Space& space, const std::vector<RobotPlacement>& robots,
+                                                 double resolution_fraction, double scale = 1.0);
+
 /// Checks straight (geodesic) segments at a fixed resolution: the segment is cut so that no
 /// robot moves more than `resolution_fraction` of its own subspace's extent between two checked
 /// states; the end state is checked first, then interior states in bisection order.

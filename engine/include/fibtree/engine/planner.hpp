@@ -47,6 +47,10 @@ struct PlannerSettings {
   std::optional<double> range;  ///< default: 0.2 x the space's largest extent (or the scenario's)
   std::optional<double> goal_bias;  ///< default 0.05 (or the scenario's)
   double motion_resolution_fraction = 0.001;  ///< of each robot's largest extent
+  /// Grow robots by half a check step (see collision::inflateForResolution) so that every
+  /// returned path is valid at any finer resolution; off: plain discrete checks.
+  bool safety_margin = true;
+  double margin_scale = 1.0;  ///< set by solve(): the margin actually used (1 full, 0 none)
   std::size_t max_vertices = std::size_t{1} << 22;
   std::uint64_t iterations_per_quantum = 64;  ///< RRT iterations per scheduler quantum
   scheduler::Selector selector = scheduler::Selector::Exponential;

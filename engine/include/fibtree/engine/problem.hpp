@@ -46,7 +46,7 @@ struct Problem {
   /// planner_settings of the scenario, by fibtree planner name ("fibration-rrt", "rrt", ...).
   std::map<std::string, ScenarioPlannerOverrides> planner_overrides;
 
-  /// The validity checker for the root space (all robots, pairwise contacts on).
+  /// The validity checker for the root space (all robots, pairwise contacts on): exact geometry.
   std::shared_ptr<const collision::ValidityChecker> makeChecker() const;
   /// A root-only tree over the problem's robots.
   FibrationTree rootOnlyTree() const;

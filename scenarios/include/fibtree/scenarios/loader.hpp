@@ -23,8 +23,9 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct LoadOptions {
-  /// Folder that relative `filename` / `urdf_filename` entries resolve against. Empty: the
-  /// folder above the scenario's own folder (the original layout, data/scenarios/<set>/x.yaml).
+  /// Folder that relative `filename` / `urdf_filename` entries resolve against. Empty: the first
+  /// folder above the scenario's own that holds the file (in the original layout,
+  /// data/scenarios/<set>/x.yaml names files relative to data/).
   std::string data_dir;
 };
 

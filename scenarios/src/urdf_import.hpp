@@ -1,0 +1,31 @@
+#pragma once
+// Internal: URDF collision geometry (urdfdom) and meshes (assimp) into collision shapes.
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fibtree/collision/world.hpp"
+
+namespace fibtree::scenarios::detail {
+
+/// A problem with a URDF or mesh file; the message names the file.
+class ImportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PlacedShape {
+  std::string link;
+  collision::Shape shape;
+  Eigen::Isometry3d pose;  ///< in the URDF's root frame, joints at zero
+};
+
+/// Every collision element of every link, placed with the joints at their zero positions.
+/// Mesh file names resolve against the URDF's folder ("package://" prefixes are dropped).
+std::vector<PlacedShape> importUrdfCollision(const std::string& urdf_path);
+
+/// A triangle mesh (STL, OBJ, DAE, ... anything assimp reads), scaled per axis.
+collision::Shape loadMesh(const std::string& path, const Eigen::Vector3d& scale);
+
+}  // namespace fibtree::scenarios::detail

@@ -1,0 +1,97 @@
+// The authors' own scenario files load unchanged (tests against ../shared; skipped when absent).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "fibtree/scenarios/loader.hpp"
+
+using namespace fibtree;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kReference = FIBTREE_REFERENCE_DIR;
+
+std::vector<fs::path> referenceFiles(const std::string& set, const std::string& prefix) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& f : fs::directory_iterator(kReference / "scenarios" / set, ec))
+    if (f.path().filename().string().rfind(prefix, 0) == 0) files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+#define SKIP_WITHOUT_REFERENCE()                                                                   \
+  if (!fs::is_directory(kReference))                                                               \
+  GTEST_SKIP() << "reference data absent (" << kReference << "): the authors' files are not checked"
+
+struct Expect {
+  std::string set, prefix;
+  int robots, dof;
+};
+
+class ReferenceFiles : public ::testing::TestWithParam<Expect> {};
+
+TEST_P(ReferenceFiles, LoadUnchanged) {
+  SKIP_WITHOUT_REFERENCE();
+  const Expect e = GetParam();
+  const auto files = referenceFiles(e.set, e.prefix);
+  ASSERT_FALSE(files.empty()) << e.set << "/" << e.prefix;
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    const engine::Problem p = scenarios::loadFile(f.string());
+    EXPECT_EQ(static_cast<int>(p.robots.size()), e.robots);
+    EXPECT_EQ(p.space.dof(), e.dof);
+    EXPECT_TRUE(p.makeChecker()->explainInvalid(p.start.data()).empty());
+    EXPECT_TRUE(p.makeChecker()->explainInvalid(p.goal.data()).empty());
+    const std::string name = f.filename().string();
+    if (name.find("Decomposition") != std::string::npos && name.find("simplified") == std::string::npos) {
+      EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Parallel);
+      EXPECT_EQ(p.tree.size(), e.robots + 1);
+    }
+    if (name.find("Prioritization") != std::string::npos) {
+      EXPECT_EQ(p.tree.size(), e.robots);  // a chain down to one robot
+      EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sets, ReferenceFiles,
+                         ::testing::Values(Expect{"00_disks", "01_", 2, 4}, Expect{"00_disks", "02_", 3, 6},
+                                           Expect{"00_disks", "03_", 2, 4}, Expect{"00_disks", "04_", 2, 4},
+                                           Expect{"01_multirobots_easy", "01_MultiDisks_None", 8, 16},
+                                           Expect{"01_multirobots_easy", "01_MultiDisks_Decomposition.", 8, 16},
+                                           Expect{"01_multirobots_easy", "01_MultiDisks_Prioritization", 8, 16},
+                                           Expect{"02_multirobots_hard", "01_CubeRobots", 8, 24},
+                                           Expect{"01_multirobots_easy", "04_ReedsSheppSimple", 4, 12}),
+                         [](const auto& info) {
+                           std::string s = info.param.set + "_" + info.param.prefix;
+                           for (char& c : s)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return s;
+                         });
+
+TEST(ReferenceFiles, TheLargeToSmallPrioritizationPutsTheFirstStartOnTheLargestCube) {
+  SKIP_WITHOUT_REFERENCE();
+  const auto p = scenarios::loadFile(
+      (kReference / "scenarios/02_multirobots_hard/01_CubeRobots_PrioritizationLargeToSmall.yaml").string());
+  EXPECT_EQ(p.robots.front().name, "Robot8");
+  EXPECT_EQ(p.tree.node(p.tree.size() - 1).robots.front().name, "Robot8");  // the chain's leaf
+}
+
+TEST(ReferenceFiles, TheMeshMazeSolvesWithAPathValidInTheMesh) {
+  SKIP_WITHOUT_REFERENCE();
+  const auto p = scenarios::loadFile((kReference / "scenarios/00_disks/04_DisksInMaze.yaml").string());
+  engine::PlannerSettings settings;
+  settings.seed = 2;
+  settings.time_limit_s = 120;
+  settings.use_scenario_overrides = false;
+  const auto r = engine::solve(p, settings);
+  ASSERT_TRUE(r.solved());
+  const auto check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
+}
+
+}  // namespace
