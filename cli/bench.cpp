@@ -49,6 +49,7 @@ std::string fmt(double v, int digits = 9) {
 
 struct Config {
   engine::PlannerKind kind;
+  engine::TreeChoice tree = engine::TreeChoice::Scenario;
   std::string planner;   ///< fibtree name, e.g. "rrt"
   int threads = 1;
   std::string log_name;  ///< OMPL planner name, e.g. "geometric_rrt-2t"
@@ -293,7 +294,7 @@ void printTable(const Scenario& sc, const BenchOptions& o, const std::vector<Con
   const engine::Problem& p = sc.problem;
   std::printf("\n%s (%s, %zu robots, %d DoF): %d runs per planner, %s s limit, %.3g s in all\n", sc.key.c_str(),
               p.name.c_str(), p.robots.size(), p.space.dof(), o.runs, fmt(o.time_limit_s).c_str(), duration_s);
-  std::printf("  %-16s %7s %8s %10s %10s %10s %12s %12s\n", "planner", "threads", "solved", "median s", "q1 s", "q3 s",
+  std::printf("  %-30s %7s %8s %10s %10s %10s %12s %12s\n", "planner", "threads", "solved", "median s", "q1 s", "q3 s",
               "iter/s", "checks/s");
   for (std::size_t c = 0; c < configs.size(); ++c) {
     std::vector<double> times, ips, cps;
@@ -304,7 +305,7 @@ void printTable(const Scenario& sc, const BenchOptions& o, const std::vector<Con
     }
     auto cell = [&](double q) { return times.empty() ? std::string("-") : fmt(quantile(times, q), 4); };
     const std::string solved = std::to_string(times.size()) + "/" + std::to_string(runs[c].size());
-    std::printf("  %-16s %7d %8s %10s %10s %10s %12.0f %12.0f\n", configs[c].planner.c_str(), configs[c].threads,
+    std::printf("  %-30s %7d %8s %10s %10s %10s %12.0f %12.0f\n", configs[c].planner.c_str(), configs[c].threads,
                 solved.c_str(), cell(0.5).c_str(), cell(0.25).c_str(), cell(0.75).c_str(), quantile(ips, 0.5),
                 quantile(cps, 0.5));
   }
@@ -425,9 +426,17 @@ int runBench(const BenchOptions& options) {
   std::vector<Config> configs;
   for (int t : options.threads)
     for (const auto& name : options.planners) {
-      const auto kind = engine::parsePlanner(name);
+      // "planner[:tree]", e.g. fibration-rrt:decomposition; the tree only matters to Fibration-RRT.
+      const auto colon = name.find(':');
+      const auto kind = engine::parsePlanner(name.substr(0, colon));
       if (!kind) return badInput("unknown planner '" + name + "'");
-      Config c{*kind, name, t, "geometric_" + name, name};
+      auto tree = engine::TreeChoice::Scenario;
+      if (colon != std::string::npos) {
+        const auto parsed = engine::parseTreeChoice(name.substr(colon + 1));
+        if (!parsed) return badInput("unknown tree in '" + name + "' (scenario, none, decomposition, prioritization)");
+        tree = *parsed;
+      }
+      Config c{*kind, tree, name, t, "geometric_" + name, name};
       if (options.threads.size() > 1) {
         const std::string n = std::to_string(t);
         c.log_name.append("-").append(n).append("t");
@@ -470,6 +479,7 @@ int runBench(const BenchOptions& options) {
       for (std::size_t c = 0; c < configs.size(); ++c) {
         engine::PlannerSettings settings;
         settings.planner = configs[c].kind;
+        settings.tree = configs[c].tree;
         settings.time_limit_s = options.time_limit_s;
         settings.seed = options.seed + static_cast<std::uint64_t>(k);
         settings.threads = configs[c].threads;

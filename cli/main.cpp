@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
   SolveOptions solve;
   auto* solve_cmd = app.add_subcommand("solve", "Solve a scenario and report the result");
   solve_cmd->add_option("scenario", solve.scenario, "Built-in scenario name or YAML file")->required();
-  solve_cmd->add_option("--planner", solve.planner, "fibration-rrt | rrt | ompl-rrt");
+  solve_cmd->add_option("--planner", solve.planner, "fibration-rrt | rrt | ompl-rrt | ompl-prrt");
   solve_cmd->add_option("--time-limit", solve.time_limit_s, "Time budget in seconds")->check(numberAtLeast(0, true));
   solve_cmd->add_option("--seed", solve.seed, "Random seed");
   solve_cmd->add_option("--threads", solve.threads, "Worker threads")->check(numberAtLeast(0, false));
@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
   std::string bench_planners, bench_threads;
   auto* bench_cmd = app.add_subcommand("bench", "Benchmark planners on scenarios");
   bench_cmd->add_option("scenarios", bench.scenarios, "Built-in names or YAML files")->required();
-  bench_cmd->add_option("--planners", bench_planners, "Comma-separated planners (default fibration-rrt,rrt,ompl-rrt)");
+  bench_cmd->add_option("--planners", bench_planners, "Comma-separated planner[:tree] (default fibration-rrt,rrt,ompl-rrt)");
   bench_cmd->add_option("--runs", bench.runs, "Runs per planner and scenario")->check(numberAtLeast(0, false));
   bench_cmd->add_option("--time-limit", bench.time_limit_s, "Time budget per run in seconds")->check(numberAtLeast(0, true));
   bench_cmd->add_option("--threads", bench_threads, "Comma-separated thread counts (default 1)");
@@ -281,8 +281,6 @@ int main(int argc, char** argv) {
         return out;
       };
       if (!bench_planners.empty()) bench.planners = split(bench_planners);
-      for (const auto& p : bench.planners)
-        if (!engine::parsePlanner(p)) return badInput("--planners: unknown planner '" + p + "'");
       if (!bench_threads.empty()) {
         bench.threads.clear();
         for (const auto& t : split(bench_threads)) {

@@ -297,8 +297,20 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
   for (const auto& r : problem.robots) {
     at_start.push_back(robotFootprints(r, problem.start));
     at_goal.push_back(robotFootprints(r, problem.goal));
+    // Sample every segment along the space's geodesic: cars drive curves, not chords.
     std::vector<Vec2> trace;
-    for (const auto& q : result.path) trace.push_back(r.model->basePosition(q.data() + r.state_offset).head<2>());
+    std::vector<double> q(problem.space.storageSize());
+    constexpr int kSubsteps = 16;
+    for (std::size_t i = 0; i < result.path.size(); ++i) {
+      const int steps = i == 0 ? 1 : kSubsteps;
+      for (int k = 1; k <= steps; ++k) {
+        if (i == 0)
+          q = result.path[0];
+        else
+          problem.space.interpolate(result.path[i - 1].data(), result.path[i].data(), static_cast<double>(k) / steps, q.data());
+        trace.push_back(r.model->basePosition(q.data() + r.state_offset).head<2>());
+      }
+    }
     paths.push_back(std::move(trace));
   }
   for (const auto& f : obstacles) f.bounds(lo, hi);

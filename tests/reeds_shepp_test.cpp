@@ -129,6 +129,35 @@ TEST(ReedsShepp, InterpolationDrivesAlongTheCurve) {
   }
 }
 
+TEST(ReedsShepp, BodyPointsMoveAtMostOnePlusTheirRadiusTimesTheDisplacement) {
+  // The contract the checker's safety margins rely on, for any turning radius.
+  for (double rho : {1.0, 0.4, 2.5}) {
+    const Space space = car(rho);
+    Rng rng(fibtree::testing::testSeed());
+    double a[3], b[3], m[3], prev[3], disp;
+    constexpr int kSteps = 400;
+    for (int trial = 0; trial < 100; ++trial) {
+      space.sampleUniform(rng, a);
+      space.sampleUniform(rng, b);
+      space.groupDisplacement(a, b, &disp);
+      const double step = disp / kSteps;
+      std::copy(a, a + 3, prev);
+      for (int i = 1; i <= kSteps; ++i) {
+        space.interpolate(a, b, static_cast<double>(i) / kSteps, m);
+        for (const auto& [px, py] : {std::pair{0.55, 0.0}, std::pair{-0.25, 0.24}, std::pair{0.0, -1.0}}) {
+          const double r = std::hypot(px, py);
+          const double x0 = prev[0] + std::cos(prev[2]) * px - std::sin(prev[2]) * py;
+          const double y0 = prev[1] + std::sin(prev[2]) * px + std::cos(prev[2]) * py;
+          const double x1 = m[0] + std::cos(m[2]) * px - std::sin(m[2]) * py;
+          const double y1 = m[1] + std::sin(m[2]) * px + std::cos(m[2]) * py;
+          ASSERT_LE(std::hypot(x1 - x0, y1 - y0), (1 + r) * step + 1e-9) << "rho " << rho << " trial " << trial;
+        }
+        std::copy(m, m + 3, prev);
+      }
+    }
+  }
+}
+
 TEST(ReedsShepp, ACarCannotSlideSideways) {
   const Space space = car();
   const double origin[] = {0, 0, 0};
@@ -261,14 +290,16 @@ TEST_P(ReedsSheppConformance, SatisfiesTheSpaceContract) {
     EXPECT_EQ(in_place, m);
     space.sampleUniformNear(rng, a.data(), 0.3, m.data());
     EXPECT_TRUE(space.satisfiesBounds(m.data()));
-    // Per-group displacement: a car counts its curve length, whatever the metric.
+    // Per-group displacement: a car counts its curve length (over a turning radius below 1),
+    // whatever the metric.
     space.groupDisplacement(a.data(), b.data(), disp.data());
     for (std::size_t k = 0; k < space.components().size(); ++k) {
       const auto& comp = space.components()[k];
       if (comp.kind != spaces::ComponentKind::ReedsShepp) continue;
       Space alone;
       alone.addReedsShepp(kLo, kHi, GetParam().rho);
-      EXPECT_NEAR(disp[comp.group], alone.distance(a.data() + comp.offset, b.data() + comp.offset), 1e-12);
+      EXPECT_NEAR(disp[comp.group],
+                  alone.distance(a.data() + comp.offset, b.data() + comp.offset) / std::min(1.0, GetParam().rho), 1e-12);
     }
   }
   // enforceBounds repairs any finite state; configurations round-trip.
@@ -405,6 +436,13 @@ TEST(ReedsSheppScenarios, LoadWithValidStartsAndGoals) {
     EXPECT_EQ(checker->explainInvalid(p.start.data()), "");
     EXPECT_EQ(checker->explainInvalid(p.goal.data()), "");
   }
+  // The blocks are low: a car's wheels hit them, so the first car may not park on the west block.
+  const engine::Problem p = scenarios::loadFile(ours + "reeds-shepp.yaml");
+  std::vector<double> q = p.start;
+  q[0] = -3;
+  q[1] = 1;
+  q[2] = 0.3;
+  EXPECT_NE(p.makeChecker()->explainInvalid(q.data()).find("BlockWest"), std::string::npos);
 }
 
 }  // namespace

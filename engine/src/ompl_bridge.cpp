@@ -20,7 +20,9 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/util/Console.h>
 
 #include "fibtree/engine/ompl_bridge.hpp"
@@ -295,21 +297,41 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
     si->freeState(start);
     pdef->setGoal(std::make_shared<Goal>(si, problem.goal, problem.goal_threshold, bridge));
 
-    auto planner = std::make_shared<SeededRrt>(si, settings.seed);
-    planner->setRange(range);
-    planner->setGoalBias(goal_bias);
+    // ompl-prrt: OMPL's pRRT with `threads` std::threads on one shared, mutex-guarded tree, the
+    // reference a user would pick today for a parallel RRT.
+    const bool parallel = settings.planner == PlannerKind::OmplPrrt;
+    ob::PlannerPtr planner;
+    const SeededRrt* rrt = nullptr;
+    if (parallel) {
+      auto p = std::make_shared<og::pRRT>(si);
+      p->setRange(range);
+      p->setGoalBias(goal_bias);
+      p->setThreadCount(static_cast<unsigned>(settings.threads));
+      planner = p;
+    } else {
+      auto p = std::make_shared<SeededRrt>(si, settings.seed);
+      p->setRange(range);
+      p->setGoalBias(goal_bias);
+      rrt = p.get();
+      planner = p;
+    }
     planner->setProblemDefinition(pdef);
     planner->setup();
 
     // A plain callback, polled once per iteration: OMPL's timed conditions start a timer thread.
-    const SeededRrt* rrt = planner.get();
     const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&] {
-      if (rrt->vertexCount() >= settings.max_vertices) stop.requestStop(scheduler::StopReason::VertexLimit);
+      if (rrt && rrt->vertexCount() >= settings.max_vertices) stop.requestStop(scheduler::StopReason::VertexLimit);
       return stop.stopRequested();
     }));
 
     result.iterations = bridge->uniform_samples.load() + bridge->goal_samples.load();
-    result.vertices = planner->vertexCount();
+    if (rrt) {
+      result.vertices = rrt->vertexCount();
+    } else {
+      ob::PlannerData data(si);
+      planner->getPlannerData(data);
+      result.vertices = data.numVertices();
+    }
     result.collision_checks = bridge->stateChecks();
 
     if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL ||

@@ -27,6 +27,7 @@ const char* toString(PlannerKind planner) {
     case PlannerKind::FibrationRrt: return "fibration-rrt";
     case PlannerKind::Rrt: return "rrt";
     case PlannerKind::OmplRrt: return "ompl-rrt";
+    case PlannerKind::OmplPrrt: return "ompl-prrt";
   }
   return "unknown";
 }
@@ -82,10 +83,10 @@ FibrationTree buildTree(const Problem& problem, TreeChoice choice) {
   return tree;
 }
 
-std::vector<std::string> plannerNames() { return {"fibration-rrt", "rrt", "ompl-rrt"}; }
+std::vector<std::string> plannerNames() { return {"fibration-rrt", "rrt", "ompl-rrt", "ompl-prrt"}; }
 
 std::optional<PlannerKind> parsePlanner(const std::string& name) {
-  for (PlannerKind k : {PlannerKind::FibrationRrt, PlannerKind::Rrt, PlannerKind::OmplRrt})
+  for (PlannerKind k : {PlannerKind::FibrationRrt, PlannerKind::Rrt, PlannerKind::OmplRrt, PlannerKind::OmplPrrt})
     if (name == toString(k)) return k;
   return std::nullopt;
 }
@@ -203,7 +204,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
     if (scenario.section_search && !settings.section_search_set) effective.section_search = *scenario.section_search;
   }
   result.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(0.05));
-  if (settings.planner == PlannerKind::OmplRrt) {
+  if (settings.planner == PlannerKind::OmplRrt || settings.planner == PlannerKind::OmplPrrt) {
     detail::solveWithOmplRrt(problem, planning, result.range, result.goal_bias, motion, stop, result);
   } else if (settings.planner == PlannerKind::FibrationRrt) {
     FibrationTree tree;

@@ -288,8 +288,11 @@ void Space::groupDisplacement(const double* a, const double* b, double* out) con
       case ComponentKind::Real:
         for (int i = 0; i < c.size; ++i) sq += (pa[i] - pb[i]) * (pa[i] - pb[i]);
         break;
-      case ComponentKind::ReedsShepp: {  // the car sweeps its curve, not the chord
-        const double d = curves_[k]->distance(pa, pb);
+      case ComponentKind::ReedsShepp: {
+        // The car sweeps its curve, not the chord. A body point r from the car's origin moves at
+        // most s (1 + r / radius) over a curve of length s; dividing s by a radius below 1 keeps
+        // that within (1 + r) x the displacement, the bound SE(2) displacements also obey.
+        const double d = curves_[k]->distance(pa, pb) / std::min(1.0, curves_[k]->turningRadius());
         sq = d * d;
         break;
       }

@@ -21,6 +21,7 @@ enum class PlannerKind {
   FibrationRrt,  ///< Fibration-RRT over the problem's fibration tree (root only: PlanNode alone)
   Rrt,           ///< the bare RRT extend loop on the root space
   OmplRrt,       ///< OMPL's RRT on the same space, checker, metric and resolution
+  OmplPrrt,      ///< OMPL's pRRT (its own std::threads, `threads` of them) on the same problem
 };
 
 /// Which fibration tree Fibration-RRT plans over.

@@ -86,7 +86,9 @@ class Space {
   double distance(const double* a, const double* b) const;
   /// The largest distance between two states of the space under its metric.
   double maxExtent() const { return max_extent_; }
-  /// Per-group Euclidean displacement (rotations by angle, cars by curve length): out[g] for g < groupCount().
+  /// Per-group Euclidean displacement (rotations by angle, cars by curve length, over the turning
+  /// radius if that is below 1): out[g] for g < groupCount(). No body point of a group moves more
+  /// than (1 + its distance from the group's origin) x this.
   void groupDisplacement(const double* a, const double* b, double* out) const;
   /// Largest extent of each group's own subspace (diagonal of its box, pi per rotation; a car adds
   /// pi x its turning radius to its box diagonal).
