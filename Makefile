@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 FIBTREE := $(BUILD_DIR)/bin/fibtree
 
-.PHONY: deps configure build demo test test-sanitize bench clean
+.PHONY: deps configure build demo test test-asan test-tsan clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -22,5 +22,22 @@ demo: build
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
+# Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
+# (flat planners in 12-24 dimensions, minutes under instrumentation); the concurrency tests under TSan.
+SLOW_TESTS := StructuralFlatSlow|TheMeshMazeSolves
+CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches
+
+test-asan: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=address -DFIBTREE_BUILD_PERF=OFF > /dev/null
+	@cmake --build build-asan -j$(JOBS)
+	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j$(JOBS) -E '$(SLOW_TESTS)'
+
+test-tsan: deps
+	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=thread -DFIBTREE_BUILD_PERF=OFF > /dev/null
+	@cmake --build build-tsan -j$(JOBS)
+	@cd build-tsan && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 FIBTREE_SOAK_SOLVES=100 \
+	  ctest --output-on-failure -j$(JOBS) -R '$(CONCURRENCY_TESTS)'
+
 clean:
-	rm -rf $(BUILD_DIR) demo
+	rm -rf $(BUILD_DIR) build-asan build-tsan demo

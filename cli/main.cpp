@@ -41,6 +41,7 @@ struct SolveOptions {
   std::string tree = "scenario", goal_mode = "top-down", selector = "exponential";
   bool goal_mode_given = false, selector_given = false;
   bool no_section_search = false;
+  bool deterministic = false;
   bool quiet = false;
 };
 
@@ -71,6 +72,7 @@ int runSolve(const SolveOptions& o) {
   settings.range = o.range;
   settings.goal_bias = o.goal_bias;
   settings.section_search = !o.no_section_search;
+  settings.deterministic = o.deterministic;
   settings.section_search_set = o.no_section_search;
   settings.goal_mode_set = o.goal_mode_given;
   settings.selector_set = o.selector_given;
@@ -206,6 +208,8 @@ int main(int argc, char** argv) {
   auto* goal_mode_opt = solve_cmd->add_option("--goal-mode", solve.goal_mode, "top-down | bottom-up");
   auto* selector_opt = solve_cmd->add_option("--selector", solve.selector, "Node selection: exponential | uniform | last-node");
   solve_cmd->add_flag("--no-section-search", solve.no_section_search, "Skip the path-section search");
+  solve_cmd->add_flag("--deterministic", solve.deterministic,
+                      "Bit-identical results for a seed at any thread count (fibration-rrt)");
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;

@@ -27,20 +27,38 @@ void RobotModel::addLink(std::string name, Shape shape, const Eigen::Isometry3d&
 }
 
 RobotModel RobotModel::inflated(double margin) const {
+  // Planar robots never move in z, so they only need the margin in the plane: growing them in z
+  // would make wheels touch floors they clear by millimetres.
+  const bool planar = base_ == BaseJoint::Planar || base_ == BaseJoint::PlanarYaw || base_ == BaseJoint::Car;
   RobotModel out(type_name_, base_, base_z_);
   for (const Link& link : links_) {
     Shape shape = link.shape;
-    switch (shape.type) {
-      case Shape::Type::Box: shape.box_size.array() += 2.0 * margin; break;
-      case Shape::Type::Cylinder:
-      case Shape::Type::Capsule:
-        shape.radius += margin;
-        shape.length += 2.0 * margin;
-        break;
-      case Shape::Type::Sphere: shape.radius += margin; break;
-      case Shape::Type::Mesh: break;
+    Eigen::Isometry3d offset = link.offset;
+    const bool upright = std::abs(offset.linear()(2, 2)) > 1.0 - 1e-12;
+    if (planar && shape.type != Shape::Type::Mesh && !upright) {
+      // A tilted primitive (a wheel): its world-axis bounding box, grown in x and y only.
+      Eigen::Vector3d lo, hi;
+      shape.worldBounds(offset, lo, hi);
+      shape = Shape::box(hi - lo + Eigen::Vector3d(2 * margin, 2 * margin, 0));
+      const Eigen::Vector3d centre = 0.5 * (lo + hi);
+      offset = Eigen::Isometry3d::Identity();
+      offset.translation() = centre;
+    } else {
+      const double grow_z = planar ? 0.0 : margin;
+      switch (shape.type) {
+        case Shape::Type::Box: shape.box_size += Eigen::Vector3d(2 * margin, 2 * margin, 2 * grow_z); break;
+        case Shape::Type::Cylinder:
+          shape.radius += margin;
+          shape.length += 2.0 * grow_z;
+          break;
+        case Shape::Type::Capsule:
+          shape.radius += margin;  // grows the caps in z as well: a capsule has no flat ends
+          break;
+        case Shape::Type::Sphere: shape.radius += margin; break;
+        case Shape::Type::Mesh: break;
+      }
     }
-    out.addLink(link.name, std::move(shape), link.offset);
+    out.addLink(link.name, std::move(shape), offset);
   }
   return out;
 }

@@ -5,6 +5,9 @@
 #include <numeric>
 #include <set>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include "node_planner.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"
@@ -33,6 +36,56 @@ std::vector<int> postOrder(const FibrationTree& tree) {
   };
   visit(visit, 0);
   return order;
+}
+
+// Deterministic mode: rounds of a fixed number of quanta, chosen by one seeded stream from the
+// state at the round's start, run in parallel against frozen trees, merged in quantum order.
+// The result depends on the seed alone, not on the thread count or the timing.
+template <class SectionFn, class SolvedFn>
+void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlanner>>& planners,
+               const PlannerSettings& settings, scheduler::StopToken& stop,
+               std::vector<collision::CollisionContext>& contexts, std::vector<ExtendScratch>& scratch,
+               SectionFn&& sectionSearch, SolvedFn&& noteSolved) {
+  const int quanta_per_round = std::max(1, settings.quanta_per_round);
+  spaces::Rng chooser(spaces::streamSeed(settings.seed, 0xde7e));
+  std::vector<std::pair<int, std::uint64_t>> round(static_cast<std::size_t>(quanta_per_round));
+  std::vector<ExpandBuffer> buffers(round.size());
+  std::vector<std::uint64_t> next_quantum(planners.size(), 0);
+  tbb::task_arena arena(settings.threads);
+  while (!stop.stopRequested()) {
+    std::size_t used = 0;
+    for (auto& slot : round) {
+      const int node = sched.select(chooser);
+      if (node < 0) break;
+      slot = {node, next_quantum[node]++};
+      ++used;
+    }
+    if (used == 0) break;
+    // Section searches of nodes starting this round run first, serially, in round order.
+    for (std::size_t i = 0; i < used; ++i) {
+      spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(round[i].first) + 1, ~0ULL));
+      sectionSearch(round[i].first, rng, contexts[0]);
+      noteSolved(round[i].first);  // a section may have solved the node (the root too)
+    }
+    if (stop.stopRequested()) break;
+    auto body = [&](std::size_t i) {
+      const auto [node, quantum] = round[i];
+      const int worker = std::max(0, tbb::this_task_arena::current_thread_index());
+      spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(node) + 1, quantum));
+      buffers[i].clear();
+      NodePlanner& planner = *planners[node];
+      if (node != 0 || !planner.solved())
+        planner.expandBuffered(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop, buffers[i]);
+    };
+    arena.execute([&] { tbb::parallel_for(std::size_t{0}, used, body); });
+    for (std::size_t i = 0; i < used && !planners[0]->solved(); ++i) {
+      const int node = round[i].first;
+      planners[node]->merge(buffers[i], stop);
+      sched.setVertexCount(node, planners[node]->vertices());
+      noteSolved(node);
+    }
+    noteSolved(0);
+  }
 }
 
 }  // namespace
@@ -83,6 +136,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     first_solution_s[i].store(-1.0);
   }
   const auto t0 = Clock::now();
+  auto planner_of = [&](int id) -> NodePlanner& { return *planners[id]; };
   auto noteSolved = [&](int id) {
     if (!planners[id]->solved() || !sched.markSolved(id)) return;
     first_solution_s[id].store(std::chrono::duration<double>(Clock::now() - t0).count());
@@ -92,14 +146,19 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i = 0; i < n; ++i)
     if (planners[i]->solved() && tree.isLeaf(i)) noteSolved(i);
 
-  sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
-    NodePlanner& planner = *planners[id];
-    spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
+  auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     if (!started[id].exchange(true) && settings.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
-      SectionSearch{tree, id, planner, children, settings, rng, contexts[worker]}.run();
+      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx}.run();
     }
+  };
+  if (settings.deterministic) {
+    runRounds(sched, planners, settings, stop, contexts, scratch, sectionSearch, noteSolved);
+  } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
+    NodePlanner& planner = *planners[id];
+    spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
+    sectionSearch(id, rng, contexts[worker]);
     if (id != 0 || !planner.solved())
       planner.expand(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop);
     sched.setVertexCount(id, planner.vertices());

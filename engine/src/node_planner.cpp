@@ -91,6 +91,69 @@ void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::
   iterations_.fetch_add(done, std::memory_order_relaxed);
 }
 
+void NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
+                                 ExtendScratch& scratch, scheduler::StopToken& stop, ExpandBuffer& out) {
+  double* sample = scratch.sample.data();
+  double* extended = scratch.extended.data();
+  const std::size_t n = static_cast<std::size_t>(space_.storageSize());
+  std::uint64_t done = 0;
+  for (; done < iterations; ++done) {
+    if (stop.stopRequested()) break;
+    if (rng.uniform01() < setup_.goal_bias)
+      setup_.goal->sampleGoal(rng, sample);
+    else if (setup_.sampler)
+      setup_.sampler->sample(rng, sample, scratch.child.data());
+    else
+      space_.sampleUniform(rng, sample);
+    double d = 0.0;
+    std::int64_t parent = index_.nearest(sample, &d);
+    const double* near_state = store_.state(static_cast<VertexId>(parent));
+    for (std::size_t k = 0; k < out.size(); ++k) {  // the quantum's own new vertices (a few dozen)
+      const double dk = space_.distance(sample, out.states.data() + k * n);
+      if (dk < d) {
+        d = dk;
+        parent = -static_cast<std::int64_t>(k) - 1;
+        near_state = out.states.data() + k * n;
+      }
+    }
+    if (!(d > 0.0)) continue;
+    const double* target = sample;
+    if (d > setup_.range) {
+      space_.interpolate(near_state, sample, setup_.range / d, extended);
+      target = extended;
+    }
+    if (!setup_.motion->checkMotion(near_state, target, ctx)) continue;
+    out.states.insert(out.states.end(), target, target + n);
+    out.parents.push_back(parent);
+    if (setup_.stop_when_solved && setup_.goal->satisfied(target)) {
+      ++done;
+      break;
+    }
+  }
+  iterations_.fetch_add(done, std::memory_order_relaxed);
+}
+
+void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
+  const std::size_t n = static_cast<std::size_t>(space_.storageSize());
+  buffer.merged_ids.clear();
+  for (std::size_t k = 0; k < buffer.size(); ++k) {
+    const std::int64_t p = buffer.parents[k];
+    const VertexId parent = p >= 0 ? static_cast<VertexId>(p) : buffer.merged_ids[static_cast<std::size_t>(-p - 1)];
+    const double* state = buffer.states.data() + k * n;
+    const VertexId id = store_.add(state, parent);
+    if (id == kNoVertex) {
+      stop.requestStop(scheduler::StopReason::VertexLimit);
+      return;
+    }
+    index_.update();
+    buffer.merged_ids.push_back(id);
+    if (!solved() && setup_.goal->satisfied(state)) {
+      publishSolution(id);
+      if (setup_.stop_when_solved) return;
+    }
+  }
+}
+
 VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<double>>& states,
                                collision::CollisionContext& ctx, bool* reached_goal, std::size_t* valid_count) {
   if (reached_goal) *reached_goal = false;

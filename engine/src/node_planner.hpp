@@ -26,6 +26,20 @@ struct ExtendScratch {
   }
 };
 
+/// New vertices of one deterministic quantum, held back until the round's merge. A parent >= 0
+/// is a vertex of the tree; -(k + 1) is the k-th vertex of this buffer.
+struct ExpandBuffer {
+  std::vector<double> states;
+  std::vector<std::int64_t> parents;
+  std::vector<VertexId> merged_ids;
+  std::size_t size() const { return parents.size(); }
+  void clear() {
+    states.clear();
+    parents.clear();
+    merged_ids.clear();
+  }
+};
+
 /// Where a node's random states come from. Threading: const and called concurrently.
 class NodeSampler {
  public:
@@ -94,6 +108,13 @@ class NodePlanner {
   /// Trips `stop` with VertexLimit when the tree is full.
   void expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx, ExtendScratch& scratch,
               scheduler::StopToken& stop);
+
+  /// Deterministic mode: like expand(), but the tree is frozen (nobody inserts during a round);
+  /// new vertices go to `out` (their nearest neighbours may be earlier vertices of `out`).
+  void expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
+                      ExtendScratch& scratch, scheduler::StopToken& stop, ExpandBuffer& out);
+  /// Inserts a buffered quantum's vertices in order (single-threaded, between rounds).
+  void merge(ExpandBuffer& buffer, scheduler::StopToken& stop);
 
   /// Adds the valid prefix of the chain from vertex `from` through `states` (checking each
   /// segment; of the first invalid segment, its valid part up to the last valid checked state);

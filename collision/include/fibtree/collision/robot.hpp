@@ -37,8 +37,10 @@ class RobotModel {
   const std::string& typeName() const { return type_name_; }
   BaseJoint base() const { return base_; }
   const std::vector<Link>& links() const { return links_; }
-  /// A copy whose primitive links are grown by `margin` on every side (boxes by 2 x margin per
-  /// edge, cylinders, spheres and capsules in radius and length). Meshes stay as they are.
+  /// A copy whose primitive links are grown by `margin` on every side the robot can move to:
+  /// spatial robots in all directions; planar robots in the plane only (upright boxes and
+  /// cylinders keep their height, tilted primitives become their grown bounding boxes).
+  /// Meshes stay as they are.
   RobotModel inflated(double margin) const;
   /// True when the robot's state turns it (SE(2), SE(3), cars), so its points sweep arcs.
   bool rotates() const { return base_ != BaseJoint::Planar && base_ != BaseJoint::Spatial; }

@@ -54,6 +54,10 @@ struct PlannerSettings {
   double margin_scale = 1.0;  ///< set by solve(): the margin actually used (1 full, 0 none)
   std::size_t max_vertices = std::size_t{1} << 22;
   std::uint64_t iterations_per_quantum = 64;  ///< RRT iterations per scheduler quantum
+  /// Bit-identical results for a seed at any thread count: rounds of `quanta_per_round` quanta
+  /// against frozen trees, merged in a fixed order (costs a barrier per round).
+  bool deterministic = false;
+  int quanta_per_round = 8;
   scheduler::Selector selector = scheduler::Selector::Exponential;
   bool use_scenario_overrides = true;  ///< apply the scenario's planner_settings (range, goal bias)
 

@@ -1,0 +1,100 @@
+// The parallel engine: several workers on shared lock-free trees, deterministic rounds, and many
+// solves in one process. Run under ThreadSanitizer in CI (make test-tsan).
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "fibtree/scenarios/loader.hpp"
+
+using namespace fibtree;
+
+namespace {
+
+engine::Problem load(const std::string& name) {
+  return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
+}
+
+TEST(Parallel, DeterministicModeGivesTheSamePathAtOneAndTwoThreads) {
+  for (const char* name : {"multi-disks-decomposition", "cube-robots-prioritization", "disks-in-maze"}) {
+    const engine::Problem problem = load(name);
+    engine::PlannerSettings settings;
+    settings.deterministic = true;
+    settings.seed = 11;
+    settings.time_limit_s = 120;
+    settings.use_scenario_overrides = false;
+    settings.threads = 1;
+    const auto one = engine::solve(problem, settings);
+    settings.threads = 2;
+    const auto two = engine::solve(problem, settings);
+    ASSERT_TRUE(one.solved()) << name;
+    ASSERT_TRUE(two.solved()) << name;
+    EXPECT_EQ(one.path, two.path) << name;
+    EXPECT_EQ(one.iterations, two.iterations) << name;
+    EXPECT_EQ(one.vertices, two.vertices) << name;
+    EXPECT_TRUE(engine::checkPath(problem, two.path).valid) << name;
+  }
+}
+
+TEST(Parallel, TwoWorkersOnSharedTreesFindValidPaths) {
+  for (const char* name : {"disks-in-maze", "multi-disks-decomposition", "cube-robots-prioritization"}) {
+    const engine::Problem problem = load(name);
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      engine::PlannerSettings settings;
+      settings.threads = 2;
+      settings.seed = seed;
+      settings.time_limit_s = 120;
+      settings.use_scenario_overrides = false;
+      const auto r = engine::solve(problem, settings);
+      ASSERT_TRUE(r.solved()) << name << " seed " << seed;
+      const auto check = engine::checkPath(problem, r.path);
+      EXPECT_TRUE(check.valid) << name << " seed " << seed << ": " << check.reason;
+    }
+  }
+}
+
+TEST(Parallel, SoakAThousandSolvesAtTwoThreadsInOneProcess) {
+  const engine::Problem problem = load("disks-on-square");
+  const int solves = std::getenv("FIBTREE_SOAK_SOLVES") ? std::atoi(std::getenv("FIBTREE_SOAK_SOLVES")) : 1000;
+  int invalid = 0, unsolved = 0;
+  for (int k = 0; k < solves; ++k) {
+    engine::PlannerSettings settings;
+    settings.threads = 2;
+    settings.seed = static_cast<std::uint64_t>(k);
+    settings.time_limit_s = 30;
+    settings.tree = k % 3 == 0 ? engine::TreeChoice::None
+                               : (k % 3 == 1 ? engine::TreeChoice::Decomposition : engine::TreeChoice::Prioritization);
+    const auto r = engine::solve(problem, settings);
+    if (!r.solved()) {
+      ++unsolved;
+      continue;
+    }
+    if (!engine::checkPath(problem, r.path, 0.001).valid) ++invalid;
+  }
+  EXPECT_EQ(invalid, 0);
+  EXPECT_EQ(unsolved, 0);
+}
+
+TEST(Parallel, CancelStopsATwoThreadSolveQuickly) {
+  const engine::Problem problem = load("cube-robots");  // flat 24-D: runs long
+  engine::PlannerSettings settings;
+  settings.threads = 2;
+  settings.time_limit_s = 60;
+  scheduler::StopToken stop;
+  std::chrono::steady_clock::time_point tripped;
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    tripped = std::chrono::steady_clock::now();
+    stop.requestStop(scheduler::StopReason::Cancelled);
+  });
+  const auto r = engine::solve(problem, settings, &stop);
+  const auto returned = std::chrono::steady_clock::now();
+  canceller.join();
+  if (r.solved()) GTEST_SKIP() << "solved before the cancel";
+  EXPECT_EQ(r.status, engine::Status::Cancelled);
+  // Generous: a quantum is 64 iterations; the benchmark reports the exact latency.
+  EXPECT_LT(std::chrono::duration<double>(returned - tripped).count(), 1.0);
+}
+
+}  // namespace
