@@ -42,6 +42,7 @@ struct SolveOptions {
   bool goal_mode_given = false, selector_given = false;
   bool no_section_search = false;
   bool deterministic = false;
+  std::optional<std::size_t> max_vertices;
   bool quiet = false;
 };
 
@@ -73,6 +74,7 @@ int runSolve(const SolveOptions& o) {
   settings.goal_bias = o.goal_bias;
   settings.section_search = !o.no_section_search;
   settings.deterministic = o.deterministic;
+  if (o.max_vertices) settings.max_vertices = *o.max_vertices;
   settings.section_search_set = o.no_section_search;
   settings.goal_mode_set = o.goal_mode_given;
   settings.selector_set = o.selector_given;
@@ -208,6 +210,8 @@ int main(int argc, char** argv) {
   auto* goal_mode_opt = solve_cmd->add_option("--goal-mode", solve.goal_mode, "top-down | bottom-up");
   auto* selector_opt = solve_cmd->add_option("--selector", solve.selector, "Node selection: exponential | uniform | last-node");
   solve_cmd->add_flag("--no-section-search", solve.no_section_search, "Skip the path-section search");
+  solve_cmd->add_option("--max-vertices", solve.max_vertices, "Bound on each tree's vertices (status vertex-limit)")
+      ->check(numberAtLeast(1, true));
   solve_cmd->add_flag("--deterministic", solve.deterministic,
                       "Bit-identical results for a seed at any thread count (fibration-rrt)");
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
