@@ -58,7 +58,7 @@ std::vector<Case> treeCases() {
 // Root-only trees: flat RRT in 12-24 dimensions, tens of seconds each (label: slow).
 std::vector<Case> flatCases() {
   using T = engine::TreeChoice;
-  return {{"multi-disks", T::None, 2}, {"cube-robots", T::None, 2}, {"reeds-shepp", T::None, 1}};
+  return {{"multi-disks", T::None, 3}, {"cube-robots", T::None, 3}, {"reeds-shepp", T::None, 1}};
 }
 
 const auto kName = [](const auto& info) {

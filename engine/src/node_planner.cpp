@@ -51,6 +51,15 @@ void NodePlanner::publishSolution(VertexId goal_vertex) {
   solution_.store(snapshot, std::memory_order_release);
 }
 
+void NodePlanner::drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const {
+  if (rng.uniform01() < setup_.goal_bias)
+    setup_.goal->sampleGoal(rng, sample);
+  else if (setup_.sampler)
+    setup_.sampler->sample(rng, sample, scratch.child.data());
+  else
+    space_.sampleUniform(rng, sample);
+}
+
 void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
                          ExtendScratch& scratch, scheduler::StopToken& stop) {
   double* sample = scratch.sample.data();
@@ -58,12 +67,7 @@ void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if ((setup_.stop_when_solved && solved()) || stop.stopRequested()) break;
-    if (rng.uniform01() < setup_.goal_bias)
-      setup_.goal->sampleGoal(rng, sample);
-    else if (setup_.sampler)
-      setup_.sampler->sample(rng, sample, scratch.child.data());
-    else
-      space_.sampleUniform(rng, sample);
+    drawSample(rng, sample, scratch);
     double d = 0.0;
     const VertexId near = index_.nearest(sample, &d);
     if (!(d > 0.0)) continue;  // the sample is already in the tree
@@ -99,12 +103,7 @@ void NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, col
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if (stop.stopRequested()) break;
-    if (rng.uniform01() < setup_.goal_bias)
-      setup_.goal->sampleGoal(rng, sample);
-    else if (setup_.sampler)
-      setup_.sampler->sample(rng, sample, scratch.child.data());
-    else
-      space_.sampleUniform(rng, sample);
+    drawSample(rng, sample, scratch);
     double d = 0.0;
     std::int64_t parent = index_.nearest(sample, &d);
     const double* near_state = store_.state(static_cast<VertexId>(parent));

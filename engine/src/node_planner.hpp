@@ -145,6 +145,8 @@ class NodePlanner {
 
  private:
   VertexId closestToGoal(double* distance) const;
+  /// Goal sample with probability goal_bias, else the node's sampler (uniform at a leaf).
+  void drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const;
   void publishSolution(VertexId goal_vertex);
   std::vector<std::vector<double>> pathTo(VertexId v) const;
 
