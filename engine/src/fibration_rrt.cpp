@@ -5,7 +5,6 @@
 #include <numeric>
 #include <set>
 
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "node_planner.hpp"
@@ -70,14 +69,20 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
     if (stop.stopRequested()) break;
     auto body = [&](std::size_t i) {
       const auto [node, quantum] = round[i];
-      const int worker = std::max(0, tbb::this_task_arena::current_thread_index());
+      const int worker = static_cast<int>(i % static_cast<std::size_t>(settings.threads));
       spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(node) + 1, quantum));
       buffers[i].clear();
       NodePlanner& planner = *planners[node];
       if (node != 0 || !planner.solved())
         planner.expandBuffered(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop, buffers[i]);
     };
-    arena.execute([&] { tbb::parallel_for(std::size_t{0}, used, body); });
+    // Quantum i runs on worker i mod threads: buffers are per quantum, so who runs it is moot.
+    arena.execute([&] {
+      scheduler::runOnWorkers(settings.threads, [&](int w) {
+        for (std::size_t i = static_cast<std::size_t>(w); i < used; i += static_cast<std::size_t>(settings.threads))
+          body(i);
+      });
+    });
     for (std::size_t i = 0; i < used && !planners[0]->solved(); ++i) {
       const int node = round[i].first;
       planners[node]->merge(buffers[i], stop);

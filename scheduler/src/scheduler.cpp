@@ -8,8 +8,50 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace fibtree::scheduler {
+
+#if defined(__SANITIZE_THREAD__)
+#define FIBTREE_WORKERS_ARE_THREADS 1
+#endif
+
+void runOnWorkers(int threads, const std::function<void(int)>& work) {
+  if (threads <= 1) {
+    work(0);
+    return;
+  }
+#ifdef FIBTREE_WORKERS_ARE_THREADS
+  std::vector<std::thread> extra;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threads));
+  for (int w = 1; w < threads; ++w)
+    extra.emplace_back([&, w] {
+      try {
+        work(w);
+      } catch (...) {
+        errors[static_cast<std::size_t>(w)] = std::current_exception();
+      }
+    });
+  try {
+    work(0);
+  } catch (...) {
+    errors[0] = std::current_exception();
+  }
+  for (auto& t : extra) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+#else
+  tbb::task_group group;
+  for (int w = 1; w < threads; ++w) group.run([&work, w] { work(w); });
+  try {
+    work(0);
+  } catch (...) {
+    group.wait();
+    throw;
+  }
+  group.wait();
+#endif
+}
 
 Scheduler::Scheduler(std::vector<WorkItem> items, Selector selector)
     : items_(std::move(items)), children_(items_.size()), state_(new NodeState[items_.size()]), selector_(selector) {
@@ -133,10 +175,7 @@ void Scheduler::run(int threads, std::uint64_t seed, StopToken& stop, const Quan
       worker(0);
       return;
     }
-    tbb::task_group group;
-    for (int w = 1; w < threads; ++w) group.run([&, w] { worker(w); });
-    worker(0);
-    group.wait();
+    runOnWorkers(threads, worker);
   };
   if (arena) {
     arena->execute(body);

@@ -24,6 +24,12 @@ namespace fibtree::scheduler {
 
 enum class Selector { Exponential, Uniform, LastNode };
 
+/// Runs work(0) on the calling thread and work(1..threads-1) as tasks of the current TBB arena,
+/// and returns when all have. Exceptions propagate (the first one). Under ThreadSanitizer the
+/// extra workers are std::threads instead: libtbb is not instrumented, so TSan cannot see its
+/// hand-off of a task to a worker and would report the task's own captures as races.
+void runOnWorkers(int threads, const std::function<void(int)>& work);
+
 struct WorkItem {
   int parent = -1;    ///< index of the parent item, -1 for the root
   int dimension = 1;  ///< n in the importance criterion
