@@ -77,8 +77,23 @@ TEST(Parallel, SoakAThousandSolvesAtTwoThreadsInOneProcess) {
 }
 
 TEST(Parallel, CancelStopsATwoThreadSolveQuickly) {
-  const engine::Problem problem = load("cube-robots");  // flat 24-D: runs long
   engine::PlannerSettings settings;
+  // Two disks, the goal of one walled in: unsolvable, so only the cancel ends the solve.
+  const engine::Problem problem = scenarios::loadText(R"(name: WalledIn
+obstacles:
+  N: {type: box, position: [3, 1.5, 0], size: [3, 0.4, 1]}
+  S: {type: box, position: [3, -1.5, 0], size: [3, 0.4, 1]}
+  E: {type: box, position: [4.7, 0, 0], size: [0.4, 3.4, 1]}
+  W: {type: box, position: [1.3, 0, 0], size: [0.4, 3.4, 1]}
+robots:
+  Pair: {name: MultiRobot, robots: [A, B], root: True}
+  A: {name: DiskRobot, radius: 0.3, lower_limits: [-5, -5], upper_limits: [5, 5]}
+  B: {name: DiskRobot, radius: 0.3, lower_limits: [-5, -5], upper_limits: [5, 5]}
+problem:
+  start: {type: joint, config: [-3, 0, -3, 3]}
+  goal: {type: joint, config: [3, 0, 3, 3]}
+)", "walled-in");
+  settings.tree = engine::TreeChoice::Decomposition;
   settings.threads = 2;
   settings.time_limit_s = 60;
   scheduler::StopToken stop;
@@ -91,7 +106,7 @@ TEST(Parallel, CancelStopsATwoThreadSolveQuickly) {
   const auto r = engine::solve(problem, settings, &stop);
   const auto returned = std::chrono::steady_clock::now();
   canceller.join();
-  if (r.solved()) GTEST_SKIP() << "solved before the cancel";
+  ASSERT_FALSE(r.solved());
   EXPECT_EQ(r.status, engine::Status::Cancelled);
   // Generous: a quantum is 64 iterations; the benchmark reports the exact latency.
   EXPECT_LT(std::chrono::duration<double>(returned - tripped).count(), 1.0);
