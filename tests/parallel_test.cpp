@@ -38,7 +38,8 @@ TEST(Parallel, DeterministicModeGivesTheSamePathAtOneAndTwoThreads) {
 }
 
 TEST(Parallel, TwoWorkersOnSharedTreesFindValidPaths) {
-  for (const char* name : {"disks-in-maze", "multi-disks-decomposition", "cube-robots-prioritization"}) {
+  // Free running is not deterministic: scenarios whose solve times have no heavy tail.
+  for (const char* name : {"disks-in-maze", "multi-disks-prioritization", "cube-robots-prioritization"}) {
     const engine::Problem problem = load(name);
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       engine::PlannerSettings settings;
