@@ -185,9 +185,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     return;
   }
   const scheduler::StopReason reason = stop.reason();
-  result.status = reason == scheduler::StopReason::Cancelled     ? Status::Cancelled
-                  : reason == scheduler::StopReason::VertexLimit ? Status::VertexLimit
-                                                                 : Status::Timeout;
+  result.status = statusOnStop(reason);
   result.goal_distance = root.pathGoalDistance();
   const double start_distance = root.setup().goal->distance(problem.start.data());
   if (result.status == Status::Timeout && root.vertices() > 1 && result.goal_distance < start_distance) {

@@ -261,13 +261,6 @@ std::vector<std::vector<double>> toPath(const ob::PathPtr& path, int state_size)
   return out;
 }
 
-Status stopStatus(scheduler::StopReason reason) {
-  switch (reason) {
-    case scheduler::StopReason::Cancelled: return Status::Cancelled;
-    case scheduler::StopReason::VertexLimit: return Status::VertexLimit;
-    default: return Status::Timeout;
-  }
-}
 
 }  // namespace
 
@@ -349,7 +342,7 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
     // As planner.cpp's finishUnsolved: approximate only after a timeout and only if the tree got
     // closer than the start; goal_distance is the tree's best either way (RRT's approximate path
     // never ends at the start, so the start is compared separately).
-    result.status = stopStatus(stop.reason());
+    result.status = statusOnStop(stop.reason());
     const double start_distance = space.distance(problem.start.data(), problem.goal.data());
     result.goal_distance = start_distance;
     if (pdef->hasApproximateSolution()) {

@@ -107,7 +107,9 @@ void checkSettings(const PlannerSettings& s) {
   if (s.iterations_per_quantum < 1) throw std::invalid_argument("iterations per quantum must be >= 1");
 }
 
-Status stopStatus(scheduler::StopReason reason) {
+}  // namespace
+
+Status statusOnStop(scheduler::StopReason reason) {
   switch (reason) {
     case scheduler::StopReason::Cancelled: return Status::Cancelled;
     case scheduler::StopReason::VertexLimit: return Status::VertexLimit;
@@ -115,9 +117,11 @@ Status stopStatus(scheduler::StopReason reason) {
   }
 }
 
+namespace {
+
 // Fills status and path of an unsolved run: approximate when the tree got closer to the goal.
 void finishUnsolved(const NodePlanner& node, const Problem& problem, scheduler::StopReason reason, Result& result) {
-  result.status = stopStatus(reason);
+  result.status = statusOnStop(reason);
   result.goal_distance = node.pathGoalDistance();
   const double start_distance = node.setup().goal->distance(problem.start.data());
   if (result.status == Status::Timeout && result.goal_distance < start_distance) {

@@ -103,6 +103,8 @@ struct Result {
 };
 
 const char* toString(Status status);
+/// The status of a solve that ended unsolved for `reason` (cancelled, vertex limit, else timeout).
+Status statusOnStop(scheduler::StopReason reason);
 const char* toString(TreeChoice tree);
 std::optional<TreeChoice> parseTreeChoice(const std::string& name);
 std::optional<GoalMode> parseGoalMode(const std::string& name);
