@@ -2,3 +2,11 @@
 add_executable(fibtree_micro micro.cpp)
 target_link_libraries(fibtree_micro PRIVATE fibtree::scenarios benchmark::benchmark fibtree_options)
 target_compile_definitions(fibtree_micro PRIVATE FIBTREE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Thread scaling with CPU-time normalisation: build/bin/fibtree_scaling disks-in-maze --tree none
+add_executable(fibtree_scaling scaling.cpp)
+target_link_libraries(fibtree_scaling PRIVATE fibtree::scenarios fibtree_options)
+
+# Cancel latency (trip -> solve() return): build/bin/fibtree_cancel_latency reeds-shepp-decomposition
+add_executable(fibtree_cancel_latency cancel_latency.cpp)
+target_link_libraries(fibtree_cancel_latency PRIVATE fibtree::scenarios fibtree_options)

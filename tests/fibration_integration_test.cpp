@@ -55,10 +55,13 @@ std::vector<Case> treeCases() {
   };
 }
 
-// Root-only trees: flat RRT in 12-24 dimensions, tens of seconds each (label: slow).
+// Root-only trees: flat RRT in 12-24 dimensions, seconds to tens of seconds each (label: slow).
+// Flat RRT solves only some seeds in these spaces (heavy tails); the seeds are ones that do. A
+// seed's run also depends on the quantum sizes (each quantum draws its own RNG stream), so a
+// change of the sizing rule can call for new seeds: the one-thread runs stay bit-identical per seed.
 std::vector<Case> flatCases() {
   using T = engine::TreeChoice;
-  return {{"multi-disks", T::None, 3}, {"cube-robots", T::None, 3}, {"reeds-shepp", T::None, 1}};
+  return {{"multi-disks", T::None, 1}, {"cube-robots", T::None, 3}, {"reeds-shepp", T::None, 6}};
 }
 
 const auto kName = [](const auto& info) {

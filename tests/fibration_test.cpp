@@ -2,10 +2,14 @@
 // selection rules, restriction sampling, goals, and the path-section search.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "fibration_rrt.hpp"
+#include "fibtree/scheduler/quantum_sizer.hpp"
+#include "node_planner.hpp"
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
@@ -219,6 +223,140 @@ std::unique_ptr<engine::NodePlanner> makePlanner(const engine::Problem& p, const
   setup.range = 0.2 * node.space.maxExtent();
   setup.stop_when_solved = false;
   return std::make_unique<engine::NodePlanner>(std::move(setup));
+}
+
+// ---- adaptive quantum size ------------------------------------------------------------------
+
+using scheduler::QuantumMode;
+using scheduler::QuantumSettings;
+using scheduler::QuantumSizer;
+
+QuantumSizer::Work proxyWork(std::uint64_t iterations, std::uint64_t checks, std::uint64_t distances) {
+  return {.iterations = iterations, .state_checks = checks, .distance_evaluations = distances, .elapsed_ns = 0};
+}
+
+QuantumSizer::Work timedWork(std::uint64_t iterations, std::uint64_t ns) {
+  return {.iterations = iterations, .state_checks = 0, .distance_evaluations = 0, .elapsed_ns = ns};
+}
+
+TEST(QuantumSizer, GrowsForCheapNodesAndShrinksForExpensiveOnesFromTheWorkCounters) {
+  QuantumSizer sizer({1.0, 1.0, 8.0}, QuantumMode::Proxy);
+  const std::uint64_t initial = sizer.settings().initial;
+  for (int node = 0; node < 3; ++node) EXPECT_EQ(sizer.iterations(node), initial);
+  for (int q = 0; q < 20; ++q) {
+    sizer.record(0, proxyWork(sizer.iterations(0), sizer.iterations(0) * 1, sizer.iterations(0) * 10));     // cheap
+    sizer.record(1, proxyWork(sizer.iterations(1), sizer.iterations(1) * 300, sizer.iterations(1) * 400));  // costly
+    sizer.record(2, proxyWork(sizer.iterations(2), sizer.iterations(2) * 1, sizer.iterations(2) * 10));     // 8 robots
+  }
+  EXPECT_GT(sizer.iterations(0), initial);
+  EXPECT_LT(sizer.iterations(1), initial);
+  // The same counts on a node of 8 robots: every check tests 8 robots.
+  EXPECT_LT(sizer.iterations(2), sizer.iterations(0));
+  // K * cost per iteration lands on the target once the average has settled.
+  const auto& st = sizer.settings();
+  const double cheap_cost = 1.0 + 10 * st.units_per_distance + st.units_per_iteration;
+  EXPECT_NEAR(static_cast<double>(sizer.iterations(0)) * cheap_cost, st.target_units, cheap_cost);
+}
+
+TEST(QuantumSizer, FollowsWallTimeAndStaysWithinItsBounds) {
+  QuantumSettings settings;
+  settings.min = 2;
+  settings.initial = 16;
+  settings.max = 300;
+  QuantumSizer sizer({1.0, 1.0, 1.0}, QuantumMode::WallTime, settings);
+  for (int q = 0; q < 40; ++q) {
+    sizer.record(0, timedWork(sizer.iterations(0), sizer.iterations(0) * 50));         // 50 ns per iteration
+    sizer.record(1, timedWork(sizer.iterations(1), sizer.iterations(1) * 2'000'000));  // 2 ms per iteration
+    sizer.record(2, timedWork(sizer.iterations(2), sizer.iterations(2) * 5'000));      // 5 us per iteration
+  }
+  EXPECT_EQ(sizer.iterations(0), 300u);  // would be 1500: clamped to max
+  EXPECT_EQ(sizer.iterations(1), 2u);    // would be 0: clamped to min
+  EXPECT_EQ(sizer.iterations(2), 15u);   // 75 us / 5 us
+  // Random costs over six orders of magnitude never leave [min, max].
+  spaces::Rng rng(fibtree::testing::testSeed(31));
+  for (int q = 0; q < 10000; ++q) {
+    const int node = static_cast<int>(rng.below(3));
+    const std::uint64_t k = sizer.iterations(node);
+    sizer.record(node, timedWork(k, static_cast<std::uint64_t>(k * std::pow(10.0, rng.uniform(0, 6)))));
+    ASSERT_GE(sizer.iterations(node), settings.min) << "quantum " << q;
+    ASSERT_LE(sizer.iterations(node), settings.max) << "quantum " << q;
+  }
+}
+
+TEST(QuantumSizer, OnePreemptedQuantumDoesNotCollapseK) {
+  QuantumSizer sizer({1.0}, QuantumMode::WallTime);
+  for (int q = 0; q < 20; ++q) sizer.record(0, timedWork(sizer.iterations(0), sizer.iterations(0) * 2'000));
+  const std::uint64_t settled = sizer.iterations(0);  // 75 us / 2 us
+  EXPECT_NEAR(static_cast<double>(settled), 37.5, 1.0);
+  sizer.record(0, timedWork(settled, 20'000'000));  // descheduled for 20 ms in the middle
+  EXPECT_GT(sizer.iterations(0), settled / 2);
+}
+
+TEST(QuantumSizer, FixedModeAndEmptyQuantaLeaveKAlone) {
+  QuantumSizer fixed({1.0}, QuantumMode::Fixed);
+  fixed.record(0, proxyWork(16, 100000, 0));
+  EXPECT_EQ(fixed.iterations(0), fixed.settings().initial);
+  QuantumSizer proxy({1.0}, QuantumMode::Proxy);
+  proxy.record(0, proxyWork(0, 0, 0));
+  EXPECT_EQ(proxy.iterations(0), proxy.settings().initial);
+  QuantumSettings bad;
+  bad.min = 32;
+  bad.initial = 16;
+  EXPECT_THROW(QuantumSizer({1.0}, QuantumMode::Proxy, bad), std::invalid_argument);
+  EXPECT_THROW(QuantumSizer({}, QuantumMode::Proxy), std::invalid_argument);
+  EXPECT_THROW(QuantumSizer({-1.0}, QuantumMode::Proxy), std::invalid_argument);
+}
+
+TEST(QuantumSizer, ConcurrentRecordsKeepKWithinBounds) {
+  QuantumSizer sizer({1.0, 1.0}, QuantumMode::WallTime);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t)
+    threads.emplace_back([&, t] {
+      for (int q = 0; q < 20000; ++q) {
+        const int node = q & 1;
+        const std::uint64_t k = sizer.iterations(node);
+        sizer.record(node, timedWork(k, k * (node ? 100 : 100000) * (t + 1)));
+      }
+    });
+  for (auto& th : threads) th.join();
+  for (int node = 0; node < 2; ++node) {
+    EXPECT_GE(sizer.iterations(node), sizer.settings().min);
+    EXPECT_LE(sizer.iterations(node), sizer.settings().max);
+  }
+  EXPECT_GT(sizer.iterations(1), sizer.iterations(0));
+}
+
+// Real nodes: two disks with closed-form checks against eight FCL cubes, quanta fed through the
+// proxy as the engine does. K must come out larger for the cheap node, and identical on a rerun
+// (the proxy reads counters, never the clock).
+std::vector<std::uint64_t> proxyQuantaOf(const engine::Problem& p, int quanta) {
+  const engine::FibrationTree tree = engine::buildTree(p, engine::TreeChoice::None);
+  auto planner = makePlanner(p, tree, 0, 0.0);  // threshold 0: keeps growing
+  QuantumSizer sizer({static_cast<double>(p.robots.size())}, QuantumMode::Proxy);
+  spaces::Rng rng(5);
+  collision::CollisionContext ctx;
+  engine::ExtendScratch scratch;
+  scratch.fit(p.space.storageSize(), p.space.storageSize());
+  scheduler::StopToken stop;
+  std::vector<std::uint64_t> ks;
+  for (int q = 0; q < quanta; ++q) {
+    const std::uint64_t checks = ctx.state_checks, distances = scratch.distance_evaluations;
+    const std::uint64_t ran = planner->expand(sizer.iterations(0), rng, ctx, scratch, stop);
+    sizer.record(0, proxyWork(ran, ctx.state_checks - checks, scratch.distance_evaluations - distances));
+    ks.push_back(sizer.iterations(0));
+  }
+  return ks;
+}
+
+TEST(QuantumSizer, RealNodesGetLargerQuantaWhenTheirIterationsAreCheaper) {
+  const auto load = [](const char* name) {
+    return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
+  };
+  const engine::Problem disks = load("disks-on-square"), cubes = load("cube-robots");
+  const auto cheap = proxyQuantaOf(disks, 30), costly = proxyQuantaOf(cubes, 30);
+  EXPECT_GT(cheap.back(), costly.back());
+  EXPECT_EQ(proxyQuantaOf(disks, 30), cheap);
+  EXPECT_EQ(proxyQuantaOf(cubes, 30), costly);
 }
 
 // Solves a leaf with a straight segment to its goal (free in these worlds).

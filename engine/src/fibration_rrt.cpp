@@ -1,12 +1,14 @@
 #include "fibration_rrt.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <numeric>
 #include <set>
 
 #include <tbb/task_arena.h>
 
+#include "fibtree/scheduler/quantum_sizer.hpp"
 #include "node_planner.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"
@@ -37,17 +39,29 @@ std::vector<int> postOrder(const FibrationTree& tree) {
   return order;
 }
 
+// One per worker, on cache lines of its own: the check counters are written on every state check,
+// and two workers' contexts side by side in one vector would share a line (false sharing).
+struct alignas(64) WorkerState {
+  collision::CollisionContext ctx;
+  ExtendScratch scratch;
+};
+
 // Deterministic mode: rounds of a fixed number of quanta, chosen by one seeded stream from the
 // state at the round's start, run in parallel against frozen trees, merged in quantum order.
-// The result depends on the seed alone, not on the thread count or the timing.
+// Quantum sizes come from the proxy sizer, updated only in the serial merge. The result depends
+// on the seed alone, not on the thread count or the timing.
 template <class SectionFn, class SolvedFn>
 void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlanner>>& planners,
-               const PlannerSettings& settings, scheduler::StopToken& stop,
-               std::vector<collision::CollisionContext>& contexts, std::vector<ExtendScratch>& scratch,
-               SectionFn&& sectionSearch, SolvedFn&& noteSolved) {
+               const PlannerSettings& settings, scheduler::StopToken& stop, std::vector<WorkerState>& workers,
+               scheduler::QuantumSizer& sizer, SectionFn&& sectionSearch, SolvedFn&& noteSolved) {
+  struct Slot {
+    int node = 0;
+    std::uint64_t quantum = 0, iterations = 0;  // what to run
+    scheduler::QuantumSizer::Work done;         // what it did
+  };
   const int quanta_per_round = std::max(1, settings.quanta_per_round);
   spaces::Rng chooser(spaces::streamSeed(settings.seed, 0xde7e));
-  std::vector<std::pair<int, std::uint64_t>> round(static_cast<std::size_t>(quanta_per_round));
+  std::vector<Slot> round(static_cast<std::size_t>(quanta_per_round));
   std::vector<ExpandBuffer> buffers(round.size());
   std::vector<std::uint64_t> next_quantum(planners.size(), 0);
   tbb::task_arena arena(settings.threads);
@@ -56,41 +70,63 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
     for (auto& slot : round) {
       const int node = sched.select(chooser);
       if (node < 0) break;
-      slot = {node, next_quantum[node]++};
+      slot = {node, next_quantum[node]++, sizer.iterations(node), {}};
       ++used;
     }
     if (used == 0) break;
     // Section searches of nodes starting this round run first, serially, in round order.
     for (std::size_t i = 0; i < used; ++i) {
-      spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(round[i].first) + 1, ~0ULL));
-      sectionSearch(round[i].first, rng, contexts[0]);
-      noteSolved(round[i].first);  // a section may have solved the node (the root too)
+      spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(round[i].node) + 1, ~0ULL));
+      sectionSearch(round[i].node, rng, workers[0].ctx);
+      noteSolved(round[i].node);  // a section may have solved the node (the root too)
     }
     if (stop.stopRequested()) break;
-    auto body = [&](std::size_t i) {
-      const auto [node, quantum] = round[i];
-      const int worker = static_cast<int>(i % static_cast<std::size_t>(settings.threads));
-      spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(node) + 1, quantum));
+    auto body = [&](std::size_t i, int worker) {
+      Slot& slot = round[i];
+      spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(slot.node) + 1, slot.quantum));
       buffers[i].clear();
-      NodePlanner& planner = *planners[node];
-      if (node != 0 || !planner.solved())
-        planner.expandBuffered(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop, buffers[i]);
+      NodePlanner& planner = *planners[slot.node];
+      WorkerState& w = workers[static_cast<std::size_t>(worker)];
+      const std::uint64_t checks_before = w.ctx.state_checks, distances_before = w.scratch.distance_evaluations;
+      if (slot.node != 0 || !planner.solved())
+        slot.done.iterations = planner.expandBuffered(slot.iterations, rng, w.ctx, w.scratch, stop, buffers[i]);
+      slot.done.state_checks = w.ctx.state_checks - checks_before;
+      slot.done.distance_evaluations = w.scratch.distance_evaluations - distances_before;
     };
-    // Quantum i runs on worker i mod threads: buffers are per quantum, so who runs it is moot.
+    // Buffers are per quantum and a quantum reads only the frozen trees, so which worker runs it
+    // is moot: workers take the next quantum as they finish (quanta differ in size).
+    std::atomic<std::size_t> next{0};
     arena.execute([&] {
       scheduler::runOnWorkers(settings.threads, [&](int w) {
-        for (std::size_t i = static_cast<std::size_t>(w); i < used; i += static_cast<std::size_t>(settings.threads))
-          body(i);
+        for (std::size_t i = next.fetch_add(1, std::memory_order_relaxed); i < used;
+             i = next.fetch_add(1, std::memory_order_relaxed))
+          body(i, w);
       });
     });
     for (std::size_t i = 0; i < used && !planners[0]->solved(); ++i) {
-      const int node = round[i].first;
-      planners[node]->merge(buffers[i], stop);
-      sched.setVertexCount(node, planners[node]->vertices());
-      noteSolved(node);
+      const Slot& slot = round[i];
+      planners[slot.node]->merge(buffers[i], stop);
+      sched.setVertexCount(slot.node, planners[slot.node]->vertices());
+      sizer.record(slot.node, slot.done);
+      noteSolved(slot.node);
     }
     noteSolved(0);
   }
+}
+
+scheduler::QuantumSizer makeSizer(const FibrationTree& tree, const PlannerSettings& settings) {
+  // Wall time only where the result is timing-dependent anyway (see quantum_sizer.hpp).
+  const scheduler::QuantumMode mode = !settings.adaptive_quantum ? scheduler::QuantumMode::Fixed
+                                      : settings.threads > 1 && !settings.deterministic
+                                          ? scheduler::QuantumMode::WallTime
+                                          : scheduler::QuantumMode::Proxy;
+  scheduler::QuantumSettings q;
+  q.initial = settings.iterations_per_quantum;
+  q.min = std::min(q.min, q.initial);
+  q.max = std::max(q.max, q.initial);
+  std::vector<double> check_weights;  // a state check of a node tests each of its robots
+  for (int i = 0; i < tree.size(); ++i) check_weights.push_back(static_cast<double>(std::max<std::size_t>(1, tree.node(i).robots.size())));
+  return scheduler::QuantumSizer(std::move(check_weights), mode, q);
 }
 
 }  // namespace
@@ -131,9 +167,9 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
   scheduler::Scheduler sched(items, settings.selector);
-  std::vector<collision::CollisionContext> contexts(settings.threads);
-  std::vector<ExtendScratch> scratch(settings.threads);
-  for (auto& s : scratch) s.fit(max_state, max_state);
+  std::vector<WorkerState> workers(static_cast<std::size_t>(settings.threads));
+  for (auto& w : workers) w.scratch.fit(max_state, max_state);
+  scheduler::QuantumSizer sizer = makeSizer(tree, settings);
   std::unique_ptr<std::atomic<bool>[]> started(new std::atomic<bool>[n]);
   std::vector<std::atomic<double>> first_solution_s(n);
   for (int i = 0; i < n; ++i) {
@@ -155,22 +191,32 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!started[id].exchange(true) && settings.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
-      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx}.run();
+      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
     }
   };
   if (settings.deterministic) {
-    runRounds(sched, planners, settings, stop, contexts, scratch, sectionSearch, noteSolved);
+    runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved);
   } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
     NodePlanner& planner = *planners[id];
+    WorkerState& w = workers[static_cast<std::size_t>(worker)];
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
-    sectionSearch(id, rng, contexts[worker]);
-    if (id != 0 || !planner.solved())
-      planner.expand(settings.iterations_per_quantum, rng, contexts[worker], scratch[worker], stop);
+    sectionSearch(id, rng, w.ctx);
+    if (id != 0 || !planner.solved()) {
+      const std::uint64_t checks_before = w.ctx.state_checks, distances_before = w.scratch.distance_evaluations;
+      const auto started_at = Clock::now();
+      scheduler::QuantumSizer::Work done;
+      done.iterations = planner.expand(sizer.iterations(id), rng, w.ctx, w.scratch, stop);
+      done.elapsed_ns = static_cast<std::uint64_t>(
+          std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started_at).count());
+      done.state_checks = w.ctx.state_checks - checks_before;
+      done.distance_evaluations = w.scratch.distance_evaluations - distances_before;
+      sizer.record(id, done);
+    }
     sched.setVertexCount(id, planner.vertices());
     noteSolved(id);
   });
 
-  for (const auto& c : contexts) result.collision_checks += c.state_checks;
+  for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
   for (int i = 0; i < n; ++i) {
     result.iterations += planners[i]->iterations();
     result.vertices += planners[i]->vertices();

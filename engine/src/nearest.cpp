@@ -2,6 +2,7 @@
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -62,17 +63,33 @@ NearestIndex::~NearestIndex() {
   delete current_.load();
 }
 
-std::size_t NearestIndex::sealedCount() const {
-  readers_.fetch_add(1, std::memory_order_seq_cst);
-  const std::size_t n = current_.load(std::memory_order_seq_cst)->sealed;
-  readers_.fetch_sub(1, std::memory_order_release);
-  return n;
+unsigned NearestIndex::readerSlot() {
+  // One process-wide counter hands out slot numbers, once per thread: no solve state lives here.
+  static std::atomic<unsigned> next_slot{0};
+  thread_local const unsigned slot = next_slot.fetch_add(1, std::memory_order_relaxed) % kReaderSlots;
+  return slot;
 }
 
+const NearestIndex::LevelSet* NearestIndex::enter(std::atomic<int>*& slot) const {
+  slot = &readers_[readerSlot()].inside;
+  // seq_cst with the builder's exchange and its scan of the slots: either the builder sees this
+  // reader inside, or this reader sees the new set.
+  slot->fetch_add(1, std::memory_order_seq_cst);
+  return current_.load(std::memory_order_seq_cst);
+}
+
+bool NearestIndex::noReaderInside() const {
+  for (const ReaderSlot& r : readers_)
+    if (r.inside.load(std::memory_order_seq_cst) != 0) return false;
+  return true;
+}
+
+std::size_t NearestIndex::sealedCount() const { return sealed_.load(std::memory_order_acquire); }
+
 std::size_t NearestIndex::levelCount() const {
-  readers_.fetch_add(1, std::memory_order_seq_cst);
-  const std::size_t n = current_.load(std::memory_order_seq_cst)->levels.size();
-  readers_.fetch_sub(1, std::memory_order_release);
+  std::atomic<int>* slot = nullptr;
+  const std::size_t n = enter(slot)->levels.size();
+  leave(slot);
   return n;
 }
 
@@ -115,9 +132,11 @@ void NearestIndex::buildOne() {
     std::copy(src, src + n, level->states.begin() + static_cast<std::ptrdiff_t>(i * n));
   }
   next->levels.push_back(std::move(level));
+  const std::size_t sealed = next->sealed;
   current_.exchange(next.release(), std::memory_order_seq_cst);
+  sealed_.store(sealed, std::memory_order_release);
   retired_.push_back(old);
-  if (readers_.load(std::memory_order_seq_cst) == 0) {
+  if (noReaderInside()) {
     for (const LevelSet* s : retired_) delete s;
     retired_.clear();
   }
@@ -135,6 +154,7 @@ struct Search {
   bool linf;
   double& best;
   VertexId& best_id;
+  std::size_t evaluations = 0;
   double gaps[kMaxAxes];
 
   // `bound` is the lower bound in metric units (L-inf) or squared units (L2).
@@ -144,6 +164,7 @@ struct Search {
 
   void visit(const KdNode* node, double bound) {
     if (!node->child1 && !node->child2) {
+      evaluations += node->node_type.lr.right - node->node_type.lr.left;
       for (auto i = node->node_type.lr.left; i < node->node_type.lr.right; ++i) {
         const VertexId id = ids[i];
         const double d = space.distance(query, states + i * state_size);
@@ -183,7 +204,7 @@ struct Search {
 
 }  // namespace
 
-void NearestIndex::searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const {
+std::size_t NearestIndex::searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const {
   const std::size_t n = static_cast<std::size_t>(space_.storageSize());
   if (!level.tree || !level.tree->root_node) {
     for (std::size_t i = 0; i < level.view.count; ++i) {
@@ -194,10 +215,10 @@ void NearestIndex::searchLevel(const Level& level, const double* query, double& 
         best_id = id;
       }
     }
-    return;
+    return level.view.count;
   }
   Search s{space_, level.states.data(), level.ids.data(), n, axes_.data(), query,
-           space_.metric() == spaces::Metric::LInfinity, best, best_id, {}};
+           space_.metric() == spaces::Metric::LInfinity, best, best_id, 0, {}};
   double bound = 0.0;
   const auto& box = level.tree->root_bbox;
   for (std::size_t a = 0; a < axes_.size(); ++a) {
@@ -206,17 +227,20 @@ void NearestIndex::searchLevel(const Level& level, const double* query, double& 
     s.gaps[a] = g;
     bound = s.linf ? std::max(bound, g) : bound + g * g;
   }
-  if (!s.worthVisiting(bound)) return;
+  if (!s.worthVisiting(bound)) return 0;
   s.visit(level.tree->root_node, bound);
+  return s.evaluations;
 }
 
-VertexId NearestIndex::nearest(const double* query, double* distance) const {
+VertexId NearestIndex::nearest(const double* query, double* distance, std::uint64_t* evaluations) const {
   double best = std::numeric_limits<double>::infinity();
   VertexId best_id = kNoVertex;
-  readers_.fetch_add(1, std::memory_order_seq_cst);
-  const LevelSet* set = current_.load(std::memory_order_seq_cst);
-  for (const auto& level : set->levels) searchLevel(*level, query, best, best_id);
+  std::atomic<int>* slot = nullptr;
+  const LevelSet* set = enter(slot);
+  std::size_t evaluated = 0;
+  for (const auto& level : set->levels) evaluated += searchLevel(*level, query, best, best_id);
   const std::size_t published = store_.size();
+  evaluated += published - std::min(published, set->sealed);
   for (std::size_t i = set->sealed; i < published; ++i) {
     const auto id = static_cast<VertexId>(i);
     const double d = space_.distance(query, store_.state(id));
@@ -225,8 +249,9 @@ VertexId NearestIndex::nearest(const double* query, double* distance) const {
       best_id = id;
     }
   }
-  readers_.fetch_sub(1, std::memory_order_release);
+  leave(slot);
   if (distance) *distance = best;
+  if (evaluations) *evaluations += evaluated;
   return best_id;
 }
 

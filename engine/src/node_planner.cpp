@@ -60,7 +60,7 @@ void NodePlanner::drawSample(spaces::Rng& rng, double* sample, ExtendScratch& sc
     space_.sampleUniform(rng, sample);
 }
 
-void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
+std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
                          ExtendScratch& scratch, scheduler::StopToken& stop) {
   double* sample = scratch.sample.data();
   double* extended = scratch.extended.data();
@@ -69,7 +69,7 @@ void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::
     if ((setup_.stop_when_solved && solved()) || stop.stopRequested()) break;
     drawSample(rng, sample, scratch);
     double d = 0.0;
-    const VertexId near = index_.nearest(sample, &d);
+    const VertexId near = index_.nearest(sample, &d, &scratch.distance_evaluations);
     if (!(d > 0.0)) continue;  // the sample is already in the tree
     const double* near_state = store_.state(near);
     const double* target = sample;
@@ -93,9 +93,10 @@ void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::
     }
   }
   iterations_.fetch_add(done, std::memory_order_relaxed);
+  return done;
 }
 
-void NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
+std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
                                  ExtendScratch& scratch, scheduler::StopToken& stop, ExpandBuffer& out) {
   double* sample = scratch.sample.data();
   double* extended = scratch.extended.data();
@@ -105,7 +106,8 @@ void NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, col
     if (stop.stopRequested()) break;
     drawSample(rng, sample, scratch);
     double d = 0.0;
-    std::int64_t parent = index_.nearest(sample, &d);
+    std::int64_t parent = index_.nearest(sample, &d, &scratch.distance_evaluations);
+    scratch.distance_evaluations += out.size();
     const double* near_state = store_.state(static_cast<VertexId>(parent));
     for (std::size_t k = 0; k < out.size(); ++k) {  // the quantum's own new vertices (a few dozen)
       const double dk = space_.distance(sample, out.states.data() + k * n);
@@ -130,6 +132,7 @@ void NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, col
     }
   }
   iterations_.fetch_add(done, std::memory_order_relaxed);
+  return done;
 }
 
 void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
@@ -154,12 +157,14 @@ void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
 }
 
 VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<double>>& states,
-                               collision::CollisionContext& ctx, bool* reached_goal, std::size_t* valid_count) {
+                               collision::CollisionContext& ctx, bool* reached_goal, std::size_t* valid_count,
+                               const scheduler::StopToken* stop) {
   if (reached_goal) *reached_goal = false;
   std::size_t added = 0;
   VertexId last = from;
   std::vector<double> partial;
   for (const auto& q : states) {
+    if (stop && stop->stopRequested()) break;
     if (!setup_.motion->checkMotion(store_.state(last), q.data(), ctx)) {
       // Keep the segment's valid part: the section stops at its first invalid state.
       const double f = setup_.motion->validFraction(store_.state(last), q.data(), ctx);

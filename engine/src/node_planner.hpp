@@ -8,6 +8,8 @@
 #include <memory>
 #include <vector>
 
+#include <tbb/cache_aligned_allocator.h>
+
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/engine/nearest.hpp"
 #include "fibtree/engine/tree_store.hpp"
@@ -16,9 +18,13 @@
 
 namespace fibtree::engine {
 
-/// Per-worker buffers, allocated once so that the extend loop never touches the heap.
+/// Per-worker buffers, allocated once so that the extend loop never touches the heap. Cache-line
+/// aligned and padded: the workers write theirs on every iteration, and small heap blocks of two
+/// workers allocated one after the other would otherwise share cache lines (false sharing).
 struct ExtendScratch {
-  std::vector<double> sample, extended, child;
+  using Buffer = std::vector<double, tbb::cache_aligned_allocator<double>>;
+  Buffer sample, extended, child;
+  std::uint64_t distance_evaluations = 0;  ///< by nearest queries: a deterministic work count
   void fit(int state_size, int child_size = 0) {
     sample.resize(state_size);
     extended.resize(state_size);
@@ -105,13 +111,14 @@ class NodePlanner {
   explicit NodePlanner(NodeSetup setup);
 
   /// Runs up to `iterations` RRT iterations; returns early when the node is solved or stop trips.
-  /// Trips `stop` with VertexLimit when the tree is full.
-  void expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx, ExtendScratch& scratch,
+  /// Trips `stop` with VertexLimit when the tree is full. Returns the iterations run.
+  std::uint64_t expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx, ExtendScratch& scratch,
               scheduler::StopToken& stop);
 
   /// Deterministic mode: like expand(), but the tree is frozen (nobody inserts during a round);
   /// new vertices go to `out` (their nearest neighbours may be earlier vertices of `out`).
-  void expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
+  /// Returns the iterations run.
+  std::uint64_t expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
                       ExtendScratch& scratch, scheduler::StopToken& stop, ExpandBuffer& out);
   /// Inserts a buffered quantum's vertices in order (single-threaded, between rounds).
   void merge(ExpandBuffer& buffer, scheduler::StopToken& stop);
@@ -120,9 +127,10 @@ class NodePlanner {
   /// segment; of the first invalid segment, its valid part up to the last valid checked state);
   /// returns the last vertex added (`from` if none). Marks the node solved when a state lands in
   /// the goal region, and then reports true through `reached_goal`. `valid_count` counts the
-  /// chain states reached in full.
+  /// chain states reached in full. Stops before the next segment once `stop` (if given) trips.
   VertexId addChain(VertexId from, const std::vector<std::vector<double>>& states, collision::CollisionContext& ctx,
-                    bool* reached_goal, std::size_t* valid_count = nullptr);
+                    bool* reached_goal, std::size_t* valid_count = nullptr,
+                    const scheduler::StopToken* stop = nullptr);
 
   bool solved() const { return goal_vertex_.load(std::memory_order_acquire) != kNoVertex; }
   std::uint64_t iterations() const { return iterations_.load(std::memory_order_relaxed); }

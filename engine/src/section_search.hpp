@@ -22,6 +22,8 @@ struct SectionSearch {
   const PlannerSettings& settings;
   spaces::Rng& rng;
   collision::CollisionContext& ctx;
+  /// Polled before every segment: a search of long paths must not delay a stop (null: never).
+  const scheduler::StopToken* stop = nullptr;
 
   /// Runs the search; returns true when it reached the node's goal (the node is then solved).
   bool run();

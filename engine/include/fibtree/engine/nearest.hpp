@@ -11,10 +11,13 @@
 //
 // Threading: nearest() may run on any number of threads while other threads call update(); it
 // never takes a lock (it reads an immutable level set through an atomic pointer; retired level
-// sets are freed only when no reader is inside). update() may be called by any writer after
-// TreeStore::add; one of them at a time builds, the others return at once.
+// sets are freed only when no reader is inside). Readers announce themselves on one of several
+// counters, one cache line each, chosen per thread, so that two threads querying the same index
+// never write the same line. update() may be called by any writer after TreeStore::add; one of
+// them at a time builds, the others return at once.
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -38,8 +41,9 @@ class NearestIndex {
   /// Seals full tail blocks into kd-trees; call after adding vertices to the store.
   void update();
 
-  /// Exact nearest published vertex to `query`; kNoVertex when the store is empty.
-  VertexId nearest(const double* query, double* distance = nullptr) const;
+  /// Exact nearest published vertex to `query`; kNoVertex when the store is empty. Adds the
+  /// number of distances it evaluated to `*evaluations` when given (a deterministic work count).
+  VertexId nearest(const double* query, double* distance = nullptr, std::uint64_t* evaluations = nullptr) const;
 
   std::size_t sealedCount() const;
   std::size_t levelCount() const;
@@ -48,15 +52,28 @@ class NearestIndex {
   struct Level;
   struct LevelSet;
   void buildOne();
-  void searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const;
+  /// Returns the number of distances evaluated.
+  std::size_t searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const;
 
   spaces::Space space_;
   const TreeStore& store_;
   NearestIndexSettings settings_;
   std::vector<int> axes_;
-  std::atomic<const LevelSet*> current_;
-  mutable std::atomic<int> readers_{0};
+  struct alignas(64) ReaderSlot {
+    std::atomic<int> inside{0};
+  };
+  static constexpr unsigned kReaderSlots = 16;
+  /// The calling thread's slot; threads get distinct slots until more than kReaderSlots exist.
+  static unsigned readerSlot();
+  /// Marks the calling thread as reading and returns the current level set (and its slot).
+  const LevelSet* enter(std::atomic<int>*& slot) const;
+  static void leave(std::atomic<int>* slot) { slot->fetch_sub(1, std::memory_order_release); }
+  bool noReaderInside() const;
+
+  alignas(64) std::atomic<const LevelSet*> current_;
+  std::atomic<std::size_t> sealed_{0};  ///< current_->sealed, readable without entering
   std::atomic<bool> building_{false};
+  mutable ReaderSlot readers_[kReaderSlots];
   std::vector<const LevelSet*> retired_;  // touched only by the thread holding building_
 };
 

@@ -53,7 +53,8 @@ struct PlannerSettings {
   bool safety_margin = true;
   double margin_scale = 1.0;  ///< set by solve(): the margin actually used (1 full, 0 none)
   std::size_t max_vertices = std::size_t{1} << 22;
-  std::uint64_t iterations_per_quantum = 64;  ///< RRT iterations per scheduler quantum
+  std::uint64_t iterations_per_quantum = 16;  ///< RRT iterations per scheduler quantum (a node's first, if adaptive)
+  bool adaptive_quantum = true;  ///< quanta of about 75 us per node (scheduler/quantum_sizer.hpp)
   /// Bit-identical results for a seed at any thread count: rounds of `quanta_per_round` quanta
   /// against frozen trees, merged in a fixed order (costs a barrier per round).
   bool deterministic = false;
