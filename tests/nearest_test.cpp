@@ -184,4 +184,79 @@ TEST(TreeStore, ConcurrentWritersLoseNothingAndReadersSeeOnlyCompleteVertices) {
   }
 }
 
+TEST(NearestIndex, ConcurrentQueriesAreExactOverEverythingPublishedBeforeThem) {
+  // Two writers insert random states while two readers query: a query must return a published
+  // vertex at least as close as every vertex published before it began. A tiny tail seals and
+  // merges levels all the time, so level sets are retired and freed under the readers' feet
+  // (ASan/TSan see any use after free).
+  constexpr int kWriters = 2, kReaders = 2, kPerWriter = 6000, kSize = 4;
+  const double lo[kSize] = {0, 0, 0, 0}, hi[kSize] = {1, 1, 1, 1};
+  const Space space = Space::realVector(lo, hi);
+  TreeStore store(kSize, kWriters * kPerWriter + 8);
+  NearestIndex index(space, store, {.tail_capacity = 4, .leaf_size = 3});
+  const std::uint64_t seed = fibtree::testing::testSeed(77);
+  std::atomic<int> writers_done{0};
+  std::atomic<long> queries{0}, wrong{0}, unpublished{0};
+  std::vector<std::thread> threads;
+  for (int w = 0; w < kWriters; ++w)
+    threads.emplace_back([&, w] {
+      Rng rng(seed + static_cast<std::uint64_t>(w));
+      double s[kSize];
+      for (int k = 0; k < kPerWriter; ++k) {
+        for (double& x : s) x = rng.uniform01();
+        ASSERT_NE(store.add(s, 0), kNoVertex);
+        index.update();
+      }
+      ++writers_done;
+    });
+  for (int r = 0; r < kReaders; ++r)
+    threads.emplace_back([&, r] {
+      Rng rng(seed + 100 + static_cast<std::uint64_t>(r));
+      double q[kSize];
+      while (writers_done.load() < kWriters) {
+        const std::size_t before = store.size();
+        // Half the queries sit next to one of the newest vertices, in the tail or a fresh level.
+        if (before > 0 && rng.uniform01() < 0.5) {
+          const auto near = static_cast<VertexId>(before - 1 - rng.below(std::min<std::size_t>(before, 8)));
+          for (int k = 0; k < kSize; ++k) q[k] = store.state(near)[k] + rng.uniform(-1e-4, 1e-4);
+        } else {
+          for (double& x : q) x = rng.uniform01();
+        }
+        double d = 0;
+        const VertexId v = index.nearest(q, &d);
+        const std::size_t after = store.size();
+        ++queries;
+        if (before == 0) continue;
+        if (v == kNoVertex || v >= after) {
+          ++unpublished;
+          continue;
+        }
+        if (space.distance(q, store.state(v)) != d) ++wrong;
+        // Against the newest 64 every time, against the whole prefix every 16th query.
+        const std::size_t from = queries % 16 == 0 ? 0 : before - std::min<std::size_t>(before, 64);
+        for (std::size_t i = from; i < before; ++i)
+          if (space.distance(q, store.state(static_cast<VertexId>(i))) < d) {
+            ++wrong;
+            break;
+          }
+      }
+    });
+  for (auto& t : threads) t.join();
+  std::printf("%ld concurrent queries\n", queries.load());
+  EXPECT_GT(queries.load(), 0);
+  EXPECT_EQ(unpublished.load(), 0);
+  EXPECT_EQ(wrong.load(), 0);
+  EXPECT_GT(index.levelCount(), 1u);
+  ASSERT_EQ(store.size(), static_cast<std::size_t>(kWriters * kPerWriter));
+  // Settled: equal to brute force, bit for bit.
+  Rng rng(seed + 1000);
+  double q[kSize];
+  for (int k = 0; k < 300; ++k) {
+    for (double& x : q) x = rng.uniform01();
+    double d1 = 0, d2 = 0;
+    EXPECT_EQ(index.nearest(q, &d1), bruteForce(space, store, q, &d2));
+    EXPECT_EQ(d1, d2);
+  }
+}
+
 }  // namespace
