@@ -162,9 +162,10 @@ class NodePlanner {
   const spaces::Space& space_;
   TreeStore store_;
   NearestIndex index_;
-  std::atomic<VertexId> goal_vertex_{kNoVertex};
+  // Read on every iteration by every worker of the node: kept off the line of the counter below.
+  alignas(64) std::atomic<VertexId> goal_vertex_{kNoVertex};
   std::atomic<const PathSnapshot*> solution_{nullptr};
-  std::atomic<std::uint64_t> iterations_{0};
+  alignas(64) std::atomic<std::uint64_t> iterations_{0};  ///< added to once per quantum
 };
 
 }  // namespace fibtree::engine
