@@ -142,6 +142,24 @@ TEST(Scheduler, ImportanceFallsWithSamplingDensity) {
 // root(0) <- {1, 2} parallel; 2 <- 3 sequential.
 std::vector<scheduler::WorkItem> fakeTree() { return {{-1, 4}, {0, 2}, {0, 2}, {2, 1}}; }
 
+TEST(Scheduler, GivesEqualImportanceEqualIterationsWhateverTheQuantumSize) {
+  // Two active leaves (1 and 3) of equal importance, quanta of 4 and 40 iterations: leaf 1 must be
+  // selected about 10x as often, so that both get the same share of iterations.
+  scheduler::Scheduler s(fakeTree());
+  s.setVertexCount(1, 2500);  // dimension 2: 1 / (2500^(1/2) + 1)
+  s.setVertexCount(3, 50);    // dimension 1: 1 / (50 + 1), the same
+  s.setQuantumIterations(1, 4);
+  s.setQuantumIterations(3, 40);
+  spaces::Rng rng(fibtree::testing::testSeed(8));
+  std::map<int, double> iterations;
+  for (int k = 0; k < 200000; ++k) {
+    const int node = s.select(rng);
+    ASSERT_TRUE(node == 1 || node == 3);
+    iterations[node] += node == 1 ? 4 : 40;
+  }
+  EXPECT_NEAR(iterations[1] / iterations[3], 1.0, 0.05);
+}
+
 TEST(Scheduler, ActivatesAParentExactlyWhenAllItsChildrenAreSolved) {
   scheduler::Scheduler s(fakeTree());
   EXPECT_TRUE(s.isActive(1));

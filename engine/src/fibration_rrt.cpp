@@ -108,6 +108,7 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
       planners[slot.node]->merge(buffers[i], stop);
       sched.setVertexCount(slot.node, planners[slot.node]->vertices());
       sizer.record(slot.node, slot.done);
+      sched.setQuantumIterations(slot.node, sizer.iterations(slot.node));
       noteSolved(slot.node);
     }
     noteSolved(0);
@@ -170,6 +171,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   std::vector<WorkerState> workers(static_cast<std::size_t>(settings.threads));
   for (auto& w : workers) w.scratch.fit(max_state, max_state);
   scheduler::QuantumSizer sizer = makeSizer(tree, settings);
+  for (int i = 0; i < n; ++i) sched.setQuantumIterations(i, sizer.iterations(i));
   std::unique_ptr<std::atomic<bool>[]> started(new std::atomic<bool>[n]);
   std::vector<std::atomic<double>> first_solution_s(n);
   for (int i = 0; i < n; ++i) {
@@ -211,6 +213,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       done.state_checks = w.ctx.state_checks - checks_before;
       done.distance_evaluations = w.scratch.distance_evaluations - distances_before;
       sizer.record(id, done);
+      sched.setQuantumIterations(id, sizer.iterations(id));
     }
     sched.setVertexCount(id, planner.vertices());
     noteSolved(id);

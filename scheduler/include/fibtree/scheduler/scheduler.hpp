@@ -8,6 +8,7 @@
 //
 // Threading: select, markSolved, setVertexCount and the queries are safe from any thread; run()
 // is called by one thread and blocks until every worker has returned.
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -46,6 +47,12 @@ class Scheduler {
   bool isActive(int node) const { return state_[node].active.load(std::memory_order_acquire); }
   bool isSolved(int node) const { return state_[node].solved.load(std::memory_order_acquire); }
   void setVertexCount(int node, std::uint64_t vertices) { state_[node].vertices.store(vertices, std::memory_order_relaxed); }
+  /// Iterations in the node's quanta (default 1). select() weighs a node by importance / K, so
+  /// that a node's share of *iterations* follows the importance criterion (the paper selects
+  /// per iteration) whatever size its quanta have.
+  void setQuantumIterations(int node, std::uint64_t k) {
+    state_[node].quantum_iterations.store(std::max<std::uint64_t>(1, k), std::memory_order_relaxed);
+  }
 
   /// Importance of a node from its vertex count and dimension.
   static double importance(std::uint64_t vertices, int dimension);
@@ -76,6 +83,7 @@ class Scheduler {
     std::atomic<bool> solved{false};
     std::atomic<std::uint64_t> vertices{0};
     std::atomic<std::uint64_t> quanta{0};
+    std::atomic<std::uint64_t> quantum_iterations{1};
   };
 
   std::vector<WorkItem> items_;
