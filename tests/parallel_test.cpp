@@ -109,7 +109,8 @@ problem:
   canceller.join();
   ASSERT_FALSE(r.solved());
   EXPECT_EQ(r.status, engine::Status::Cancelled);
-  // Generous: a quantum is 64 iterations; the benchmark reports the exact latency.
+  // Generous (stop is polled every iteration; other processes may hold the cores): the exact
+  // latency comes from perf/cancel_latency.cpp.
   EXPECT_LT(std::chrono::duration<double>(returned - tripped).count(), 1.0);
 }
 
