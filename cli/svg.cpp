@@ -249,18 +249,20 @@ void drawFootprint(std::ostringstream& s, const Footprint& f, const View& view, 
 
 std::vector<Footprint> robotFootprints(const engine::RobotInstance& robot, const std::vector<double>& state) {
   std::vector<Footprint> out;
-  const Eigen::Isometry3d base = robot.model->basePose(state.data() + robot.state_offset);
-  for (const auto& link : robot.model->links()) out.push_back(footprint(link.shape, base * link.offset));
+  std::vector<Eigen::Isometry3d> poses(robot.model->links().size());
+  robot.model->linkPoses(state.data() + robot.state_offset, poses.data());
+  for (std::size_t l = 0; l < poses.size(); ++l) out.push_back(footprint(robot.model->links()[l].shape, poses[l]));
   return out;
 }
 
 double robotsLowestZ(const engine::Problem& problem) {
   double lowest = std::numeric_limits<double>::infinity();
   for (const auto& robot : problem.robots) {
-    const Eigen::Isometry3d base = robot.model->basePose(problem.start.data() + robot.state_offset);
-    for (const auto& link : robot.model->links()) {
+    std::vector<Eigen::Isometry3d> poses(robot.model->links().size());
+    robot.model->linkPoses(problem.start.data() + robot.state_offset, poses.data());
+    for (std::size_t l = 0; l < poses.size(); ++l) {
       Eigen::Vector3d lo, hi;
-      link.shape.worldBounds(base * link.offset, lo, hi);
+      robot.model->links()[l].shape.worldBounds(poses[l], lo, hi);
       lowest = std::min(lowest, lo.z());
     }
   }

@@ -126,16 +126,15 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
   const auto& obstacles = world_->obstacles();
   for (std::size_t r = 0; r < robots_.size(); ++r) {
     const RobotModel& model = *robots_[r].model;
-    const Eigen::Isometry3d base = model.basePose(state + robots_[r].state_offset);
+    model.linkPoses(state + robots_[r].state_offset, s.link_poses.data() + first_link_[r]);
     Eigen::Vector3d rlo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector3d rhi = -rlo;
     for (std::size_t l = 0; l < model.links().size(); ++l) {
       const Link& link = model.links()[l];
       const std::size_t k = first_link_[r] + l;
-      s.link_poses[k] = base * link.offset;
       if (link.shape.type == Shape::Type::Mesh) {
         const Eigen::Vector3d c = s.link_poses[k].translation();
-        const double rad = link.shape.boundingRadius();
+        const double rad = link.shape_radius;
         s.link_lo[k] = c.array() - rad;
         s.link_hi[k] = c.array() + rad;
       } else {
@@ -259,9 +258,13 @@ std::vector<RobotPlacement> inflateForResolution(const spaces::Space& space, con
     for (const auto& c : space.components())
       if (r.state_offset >= c.offset && r.state_offset < c.offset + c.size) group = c.group;
     const double step = resolution_fraction * extents[group];
-    const double sweep = r.model->rotates() ? 1.0 + r.model->boundingRadius() : 1.0;
-    const double margin = 0.5 * step * sweep * scale;
-    out.push_back({margin > 0.0 ? std::make_shared<RobotModel>(r.model->inflated(margin)) : r.model, r.state_offset});
+    std::vector<double> margins(r.model->links().size());
+    bool grows = false;
+    for (std::size_t l = 0; l < margins.size(); ++l) {
+      margins[l] = 0.5 * step * r.model->linkSweep(l) * scale;
+      grows = grows || margins[l] > 0.0;
+    }
+    out.push_back({grows ? std::make_shared<RobotModel>(r.model->inflated(margins)) : r.model, r.state_offset});
   }
   return out;
 }

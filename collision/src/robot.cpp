@@ -1,6 +1,7 @@
 #include "fibtree/collision/robot.hpp"
 
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -10,61 +11,185 @@ namespace {
 // The original's MobileCar uses OMPL's default Reeds-Shepp turning radius.
 constexpr double kCarTurningRadius = 1.0;
 
+bool planarBase(BaseJoint base) {
+  return base == BaseJoint::Planar || base == BaseJoint::PlanarYaw || base == BaseJoint::Car ||
+         base == BaseJoint::Fixed;
+}
+
+bool upright(const Eigen::Isometry3d& pose) { return std::abs(pose.linear()(2, 2)) > 1.0 - 1e-12; }
+
+Eigen::Isometry3d jointMotion(const Joint& joint, double q) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  switch (joint.type) {
+    case Joint::Type::Revolute:
+    case Joint::Type::Continuous: m.linear() = Eigen::AngleAxisd(q, joint.axis).toRotationMatrix(); break;
+    case Joint::Type::Prismatic: m.translation() = q * joint.axis; break;
+    case Joint::Type::Fixed: break;
+  }
+  return m;
+}
+
 }  // namespace
 
 RobotModel::RobotModel(std::string type_name, BaseJoint base, double base_z)
-    : type_name_(std::move(type_name)), base_(base), base_z_(base_z) {}
+    : RobotModel(std::move(type_name), base, Eigen::Vector3d(0.0, 0.0, base_z)) {}
 
-void RobotModel::addLink(std::string name, Shape shape, const Eigen::Isometry3d& offset) {
+RobotModel::RobotModel(std::string type_name, BaseJoint base, const Eigen::Vector3d& base_offset)
+    : type_name_(std::move(type_name)), base_(base), base_offset_(base_offset) {
+  frame_reach_.push_back(0.0);
+  frame_in_plane_.push_back(planarBase(base));
+  frame_zero_.push_back(Eigen::Isometry3d::Identity());
+}
+
+int RobotModel::addJoint(Joint joint) {
+  const std::string what = type_name_ + ": joint '" + joint.name + "': ";
+  if (static_cast<int>(joints_.size()) >= kMaxJoints)
+    throw std::invalid_argument(what + "more than " + std::to_string(kMaxJoints) + " joints");
+  if (joint.parent_frame < 0 || joint.parent_frame > static_cast<int>(joints_.size()))
+    throw std::invalid_argument(what + "parent frame does not exist");
+  if (joint.type == Joint::Type::Fixed) joint.driven = false;
+  if (joint.type == Joint::Type::Continuous) joint.angle = true;
+  if (joint.type == Joint::Type::Prismatic) joint.angle = false;
+  if (joint.type != Joint::Type::Fixed) {
+    const double norm = joint.axis.norm();
+    if (!(norm > 1e-12) || !joint.axis.allFinite()) throw std::invalid_argument(what + "axis must be a non-zero vector");
+    joint.axis /= norm;
+  }
+  if (joint.driven && !joint.angle && !(joint.lower < joint.upper))
+    throw std::invalid_argument(what + "lower limit must be below the upper limit");
+  joint.coordinate = joint.driven ? baseStorage() + driven_++ : -1;
+
+  const int parent = joint.parent_frame;
+  const bool turns = joint.type == Joint::Type::Revolute || joint.type == Joint::Type::Continuous;
+  const Eigen::Isometry3d zero = frame_zero_[parent] * joint.origin;
+  const double axis_z = std::abs((zero.linear() * joint.axis).z());
+  bool in_plane = frame_in_plane_[parent];
+  if (joint.driven && turns) in_plane = in_plane && axis_z > 1.0 - 1e-9;
+  if (joint.driven && joint.type == Joint::Type::Prismatic) in_plane = in_plane && axis_z < 1e-9;
+  double reach = frame_reach_[parent] + joint.origin.translation().norm();
+  if (joint.driven && joint.type == Joint::Type::Prismatic) reach += std::max(std::abs(joint.lower), std::abs(joint.upper));
+  frame_reach_.push_back(reach);
+  frame_in_plane_.push_back(in_plane);
+  frame_zero_.push_back(zero);
+  joints_.push_back(std::move(joint));
+  return static_cast<int>(joints_.size());
+}
+
+void RobotModel::updateLinkBounds(Link& link) const {
+  link.shape_radius = link.shape.boundingRadius();
+  link.bounding_radius = frame_reach_[link.frame] + link.offset.translation().norm() + link.shape_radius;
+  link.moves_in_plane = frame_in_plane_[link.frame];
+}
+
+void RobotModel::addLink(std::string name, Shape shape, const Eigen::Isometry3d& offset, int frame) {
+  if (frame < 0 || frame > static_cast<int>(joints_.size()))
+    throw std::invalid_argument(type_name_ + ": link '" + name + "': frame does not exist");
   Link link;
   link.name = std::move(name);
   link.geometry = shape.makeGeometry();
-  link.bounding_radius = offset.translation().norm() + shape.boundingRadius();
   link.shape = std::move(shape);
+  link.frame = frame;
   link.offset = offset;
+  updateLinkBounds(link);
   bounding_radius_ = std::max(bounding_radius_, link.bounding_radius);
   links_.push_back(std::move(link));
 }
 
 RobotModel RobotModel::inflated(double margin) const {
-  // Planar robots never move in z, so they only need the margin in the plane: growing them in z
-  // would make wheels touch floors they clear by millimetres.
-  const bool planar = base_ == BaseJoint::Planar || base_ == BaseJoint::PlanarYaw || base_ == BaseJoint::Car;
-  RobotModel out(type_name_, base_, base_z_);
-  for (const Link& link : links_) {
-    Shape shape = link.shape;
-    Eigen::Isometry3d offset = link.offset;
-    const bool upright = std::abs(offset.linear()(2, 2)) > 1.0 - 1e-12;
-    if (planar && shape.type != Shape::Type::Mesh && !upright) {
-      // A tilted primitive (a wheel): its world-axis bounding box, grown in x and y only.
-      Eigen::Vector3d lo, hi;
-      shape.worldBounds(offset, lo, hi);
-      shape = Shape::box(hi - lo + Eigen::Vector3d(2 * margin, 2 * margin, 0));
-      const Eigen::Vector3d centre = 0.5 * (lo + hi);
-      offset = Eigen::Isometry3d::Identity();
-      offset.translation() = centre;
-    } else {
-      const double grow_z = planar ? 0.0 : margin;
-      switch (shape.type) {
-        case Shape::Type::Box: shape.box_size += Eigen::Vector3d(2 * margin, 2 * margin, 2 * grow_z); break;
-        case Shape::Type::Cylinder:
-          shape.radius += margin;
-          shape.length += 2.0 * grow_z;
-          break;
-        case Shape::Type::Capsule:
-          shape.radius += margin;  // grows the caps in z as well: a capsule has no flat ends
-          break;
-        case Shape::Type::Sphere: shape.radius += margin; break;
-        case Shape::Type::Mesh: break;
+  const std::vector<double> margins(links_.size(), margin);
+  return inflated(margins);
+}
+
+RobotModel RobotModel::inflated(std::span<const double> margins) const {
+  if (margins.size() != links_.size()) throw std::invalid_argument(type_name_ + ": one margin per link expected");
+  RobotModel out = *this;  // joints, frames and unchanged geometry (meshes) are shared, not rebuilt
+  out.bounding_radius_ = 0.0;
+  for (std::size_t l = 0; l < out.links_.size(); ++l) {
+    Link& link = out.links_[l];
+    const double margin = margins[l];
+    if (margin > 0.0 && link.shape.type != Shape::Type::Mesh) {
+      // Links that only move in the plane need the margin in the plane only: growing them in z
+      // would make wheels touch floors they clear by millimetres.
+      const bool planar = link.moves_in_plane;
+      if (planar && !upright(frame_zero_[link.frame] * link.offset) && upright(frame_zero_[link.frame])) {
+        // A tilted primitive (a wheel): its bounding box in its upright frame, grown in x and y.
+        Eigen::Vector3d lo, hi;
+        link.shape.worldBounds(link.offset, lo, hi);
+        link.shape = Shape::box(hi - lo + Eigen::Vector3d(2 * margin, 2 * margin, 0));
+        link.offset = Eigen::Isometry3d::Identity();
+        link.offset.translation() = 0.5 * (lo + hi);
+      } else {
+        const double grow_z = planar && upright(frame_zero_[link.frame] * link.offset) ? 0.0 : margin;
+        Shape& shape = link.shape;
+        switch (shape.type) {
+          case Shape::Type::Box: shape.box_size += Eigen::Vector3d(2 * margin, 2 * margin, 2 * grow_z); break;
+          case Shape::Type::Cylinder:
+            shape.radius += margin;
+            shape.length += 2.0 * grow_z;
+            break;
+          case Shape::Type::Capsule: shape.radius += margin; break;  // caps grow in z too: no flat ends
+          case Shape::Type::Sphere: shape.radius += margin; break;
+          case Shape::Type::Mesh: break;
+        }
       }
+      link.geometry = link.shape.makeGeometry();
+      out.updateLinkBounds(link);
     }
-    out.addLink(link.name, std::move(shape), offset);
+    out.bounding_radius_ = std::max(out.bounding_radius_, link.bounding_radius);
   }
   return out;
 }
 
+bool RobotModel::rotates() const {
+  if (base_ == BaseJoint::PlanarYaw || base_ == BaseJoint::SpatialYaw || base_ == BaseJoint::Rigid3 ||
+      base_ == BaseJoint::Car)
+    return true;
+  for (const Joint& j : joints_)
+    if (j.driven && j.type != Joint::Type::Prismatic) return true;
+  return false;
+}
+
+double RobotModel::linkSweep(std::size_t l) const {
+  const Link& link = links_.at(l);
+  if (base_ == BaseJoint::Car) return 1.0 + bounding_radius_;
+  // A point moves by at most sum_k |dq_k| * lever_k, which Cauchy-Schwarz bounds by |dq| x
+  // sqrt(sum_k lever_k^2): translations have lever 1, a rotation the point's distance to its axis.
+  double sum = base_ == BaseJoint::Fixed ? 0.0 : 1.0;
+  if (base_ == BaseJoint::PlanarYaw || base_ == BaseJoint::SpatialYaw || base_ == BaseJoint::Rigid3)
+    sum += link.bounding_radius * link.bounding_radius;
+  const double tip = frame_reach_[link.frame] + link.offset.translation().norm() + link.shape_radius;
+  for (int frame = link.frame; frame > 0;) {
+    const Joint& j = joints_[frame - 1];
+    if (j.driven) {
+      const double lever = j.type == Joint::Type::Prismatic ? 1.0 : tip - frame_reach_[frame];
+      sum += lever * lever;
+    }
+    frame = j.parent_frame;
+  }
+  return std::sqrt(sum);
+}
+
 int RobotModel::translationDims() const {
-  return base_ == BaseJoint::Planar || base_ == BaseJoint::PlanarYaw || base_ == BaseJoint::Car ? 2 : 3;
+  switch (base_) {
+    case BaseJoint::Fixed: return 0;
+    case BaseJoint::Planar:
+    case BaseJoint::PlanarYaw:
+    case BaseJoint::Car: return 2;
+    default: return 3;
+  }
+}
+
+int RobotModel::baseStorage() const {
+  switch (base_) {
+    case BaseJoint::Fixed: return 0;
+    case BaseJoint::Planar: return 2;
+    case BaseJoint::PlanarYaw:
+    case BaseJoint::Car:
+    case BaseJoint::Spatial: return 3;
+    case BaseJoint::SpatialYaw: return 4;
+    case BaseJoint::Rigid3: return 7;
+  }
+  return 0;
 }
 
 spaces::Space RobotModel::makeSpace(std::span<const double> lower, std::span<const double> upper, int group) const {
@@ -74,24 +199,43 @@ spaces::Space RobotModel::makeSpace(std::span<const double> lower, std::span<con
   // The car's (x, y, yaw) is one component: its metric and geodesics couple position and heading.
   if (base_ == BaseJoint::Car) {
     s.addReedsShepp(lower, upper, kCarTurningRadius, group);
-    return s;
+  } else {
+    if (!lower.empty()) s.addReal(lower, upper, group);
+    switch (base_) {
+      case BaseJoint::PlanarYaw:
+      case BaseJoint::SpatialYaw: s.addSO2(group); break;
+      case BaseJoint::Rigid3: s.addSO3(group); break;
+      default: break;
+    }
   }
-  s.addReal(lower, upper, group);
-  switch (base_) {
-    case BaseJoint::PlanarYaw:
-    case BaseJoint::SpatialYaw: s.addSO2(group); break;
-    case BaseJoint::Rigid3: s.addSO3(group); break;
-    default: break;
+  // Joint coordinates in order: runs of intervals become one R^n component, angles SO(2).
+  std::vector<double> lo, hi;
+  auto flush = [&] {
+    if (!lo.empty()) s.addReal(lo, hi, group);
+    lo.clear();
+    hi.clear();
+  };
+  for (const Joint& j : joints_) {
+    if (!j.driven) continue;
+    if (j.angle) {
+      flush();
+      s.addSO2(group);
+    } else {
+      lo.push_back(j.lower);
+      hi.push_back(j.upper);
+    }
   }
+  flush();
   return s;
 }
 
 Eigen::Vector3d RobotModel::basePosition(const double* q) const {
   switch (base_) {
+    case BaseJoint::Fixed: return base_offset_;
     case BaseJoint::Planar:
     case BaseJoint::PlanarYaw:
-    case BaseJoint::Car: return {q[0], q[1], base_z_};
-    default: return {q[0], q[1], q[2] + base_z_};
+    case BaseJoint::Car: return Eigen::Vector3d(q[0], q[1], 0.0) + base_offset_;
+    default: return Eigen::Vector3d(q[0], q[1], q[2]) + base_offset_;
   }
 }
 
@@ -106,6 +250,25 @@ Eigen::Isometry3d RobotModel::basePose(const double* q) const {
     default: break;
   }
   return pose;
+}
+
+void RobotModel::framePoses(const double* q, Eigen::Isometry3d* out) const {
+  out[0] = basePose(q);
+  for (std::size_t j = 0; j < joints_.size(); ++j) {
+    const Joint& joint = joints_[j];
+    out[j + 1] = out[joint.parent_frame] * joint.origin * jointMotion(joint, joint.driven ? q[joint.coordinate] : 0.0);
+  }
+}
+
+void RobotModel::linkPoses(const double* q, Eigen::Isometry3d* out) const {
+  if (joints_.empty()) {
+    const Eigen::Isometry3d base = basePose(q);
+    for (std::size_t l = 0; l < links_.size(); ++l) out[l] = base * links_[l].offset;
+    return;
+  }
+  std::array<Eigen::Isometry3d, kMaxJoints + 1> frames;
+  framePoses(q, frames.data());
+  for (std::size_t l = 0; l < links_.size(); ++l) out[l] = frames[links_[l].frame] * links_[l].offset;
 }
 
 RobotModel makeDiskRobot(double radius, double height) {

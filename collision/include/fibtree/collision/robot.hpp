@@ -1,7 +1,9 @@
 #pragma once
-// Robot models: rigid bodies made of shapes, placed by a base joint read from the robot's state.
+// Robot models: rigid links placed by a base joint and, below it, an optional kinematic chain
+// (URDF semantics), all driven by the robot's state.
 // Threading: immutable after build; shared by all threads.
 #include <Eigen/Geometry>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -10,8 +12,9 @@
 
 namespace fibtree::collision {
 
-/// How a robot's state places its body in the world.
+/// How the first coordinates of a robot's state place its robot frame in the world.
 enum class BaseJoint {
+  Fixed,      ///< no coordinates: the robot frame sits at the base offset
   Planar,     ///< (x, y): R^2, body at height `base_z`
   PlanarYaw,  ///< (x, y, yaw): SE(2)
   Spatial,    ///< (x, y, z): R^3
@@ -20,47 +23,95 @@ enum class BaseJoint {
   Car,        ///< (x, y, yaw) on Reeds-Shepp curves (turning radius 1)
 };
 
+/// A joint of the chain below the robot frame. Joint j creates frame j + 1, placed at
+/// parent * origin * motion(q), as URDF does. A driven joint reads one state coordinate (in the
+/// order the joints were added, after the base's); an undriven one stays at its zero position.
+struct Joint {
+  enum class Type { Fixed, Revolute, Continuous, Prismatic };
+  std::string name;
+  Type type = Type::Fixed;
+  int parent_frame = 0;  ///< 0 is the robot frame
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the joint's frame
+  double lower = 0.0, upper = 0.0;                  ///< limits: the coordinate's bounds
+  bool driven = false;
+  bool angle = false;   ///< the coordinate wraps on SO(2) instead of living in [lower, upper]
+  int coordinate = -1;  ///< set by addJoint: index of its coordinate in the robot's state
+};
+
 struct Link {
   std::string name;
   Shape shape;
-  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  ///< shape frame in the robot frame
+  int frame = 0;  ///< 0 is the robot frame, j + 1 the child frame of joint j
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  ///< shape frame in its frame
   GeometryPtr geometry;
-  double bounding_radius = 0.0;  ///< about the robot frame origin, for the broadphase
+  double shape_radius = 0.0;     ///< the shape's own bounding radius (cached: meshes are slow)
+  double bounding_radius = 0.0;  ///< about the robot frame origin, at any joint values
+  bool moves_in_plane = false;   ///< only x, y and rotations about z ever move it
 };
 
 class RobotModel {
  public:
-  RobotModel(std::string type_name, BaseJoint base, double base_z = 0.0);
+  /// Chains hold at most this many joints, so that poses are computed on the stack.
+  static constexpr int kMaxJoints = 48;
 
-  void addLink(std::string name, Shape shape, const Eigen::Isometry3d& offset);
+  RobotModel(std::string type_name, BaseJoint base, double base_z = 0.0);
+  RobotModel(std::string type_name, BaseJoint base, const Eigen::Vector3d& base_offset);
+
+  /// Adds a joint and returns the frame it creates. Throws std::invalid_argument on a bad parent,
+  /// axis, limits or too many joints.
+  int addJoint(Joint joint);
+  void addLink(std::string name, Shape shape, const Eigen::Isometry3d& offset, int frame = 0);
 
   const std::string& typeName() const { return type_name_; }
   BaseJoint base() const { return base_; }
   const std::vector<Link>& links() const { return links_; }
+  const std::vector<Joint>& joints() const { return joints_; }
   /// A copy whose primitive links are grown by `margin` on every side the robot can move to:
-  /// spatial robots in all directions; planar robots in the plane only (upright boxes and
-  /// cylinders keep their height, tilted primitives become their grown bounding boxes).
+  /// links that move in the plane only are grown in the plane (upright boxes and cylinders keep
+  /// their height, tilted primitives become their grown bounding boxes), the others all round.
   /// Meshes stay as they are.
   RobotModel inflated(double margin) const;
-  /// True when the robot's state turns it (SE(2), SE(3), cars), so its points sweep arcs.
-  bool rotates() const { return base_ != BaseJoint::Planar && base_ != BaseJoint::Spatial; }
-  /// Radius of a ball about the robot frame origin that holds every link.
+  /// The same with one margin per link.
+  RobotModel inflated(std::span<const double> margins) const;
+  /// True when the robot's state turns some link (SE(2), SE(3), cars, revolute joints).
+  bool rotates() const;
+  /// Radius of a ball about the robot frame origin that holds every link at any joint values.
   double boundingRadius() const { return bounding_radius_; }
+  /// For link l: the largest distance one of its points moves per unit of the robot's state
+  /// displacement (Euclidean over its coordinates, angles in radians), so that motion checks can
+  /// grow it to cover what happens between checked states. Cars are not covered: their
+  /// displacement is a curve length (see Space::groupDisplacement).
+  double linkSweep(std::size_t link) const;
 
-  /// The robot's own state space for the given translation bounds (2 or 3 numbers each).
+  /// The robot's own state space: translation bounds (2 or 3 numbers, none for Fixed) for the
+  /// base; joint coordinates take their limits (angles wrap).
   spaces::Space makeSpace(std::span<const double> lower, std::span<const double> upper, int group) const;
-  /// Number of translational bounds the robot takes (2 planar, 3 spatial).
+  /// Number of translational bounds the robot takes (0 fixed, 2 planar, 3 spatial).
   int translationDims() const;
+  /// Storage length of the base's coordinates; the joints' follow.
+  int baseStorage() const;
   /// Pose of the robot frame in the world for a state laid out as makeSpace() lays it out.
   Eigen::Isometry3d basePose(const double* state) const;
   /// The robot frame's origin (x, y, z) for a state, cheaper than basePose.
   Eigen::Vector3d basePosition(const double* state) const;
+  /// World pose of every link (links().size() entries) for a state: forward kinematics.
+  void linkPoses(const double* state, Eigen::Isometry3d* out) const;
+  /// World pose of every frame (joints().size() + 1 entries) for a state.
+  void framePoses(const double* state, Eigen::Isometry3d* out) const;
 
  private:
+  void updateLinkBounds(Link& link) const;
+
   std::string type_name_;
   BaseJoint base_;
-  double base_z_;
+  Eigen::Vector3d base_offset_;
+  std::vector<Joint> joints_;
   std::vector<Link> links_;
+  std::vector<double> frame_reach_;  ///< per frame: bound on its origin's distance from the robot frame
+  std::vector<bool> frame_in_plane_;
+  std::vector<Eigen::Isometry3d> frame_zero_;  ///< per frame: pose in the robot frame, joints at zero
+  int driven_ = 0;
   double bounding_radius_ = 0.0;
 };
 
