@@ -2,14 +2,17 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "fibtree/scenarios/urdf.hpp"
 #include "urdf_import.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -173,8 +176,40 @@ struct RobotEntry {
   AtomicRobot atomic;
 };
 
-AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std::string& type) {
-  std::shared_ptr<collision::RobotModel> model;
+// The original's URDF robot classes: which file, how many coordinates, and the quirks of each
+// (FRONTEND-NOTES 2.1 and 2.4): the root joint's origin becomes a pure z offset, the yaw of the
+// SE(2)-like robots wraps, the drone's roll and pitch are cut to +-0.57, the zeppelin ignores
+// the scenario's limits.
+struct UrdfClass {
+  const char* name;
+  const char* file;
+  int dof;
+  std::optional<double> root_z;
+  std::set<int> angles;
+  std::map<int, std::pair<double, double>> bounds;
+  bool yaml_limits = true;
+};
+
+const std::vector<UrdfClass>& urdfClasses() {
+  static const std::vector<UrdfClass> classes = {
+      {"ZeppelinRobot", "robots/zeppelin_with_joints.urdf", 4, std::nullopt, {3}, {}, false},
+      {"Drone", "robots/dddk_with_joints.urdf", 6, std::nullopt, {5}, {{3, {-0.57, 0.57}}, {4, {-0.57, 0.57}}}, true},
+      {"MobileCarForklift", "robots/forklift.urdf", 3, -0.2, {2}, {}, true},
+      {"LiftTruckRobot", "robots/lifttruck.urdf", 3, -0.15, {2}, {}, true},
+      {"MobileKukaRobot", "robots/kuka_lwr/kuka_endeffector_mobile.urdf", 10, -0.2, {2}, {}, true},
+      {"MobileKukaBase", "robots/kuka_lwr/kuka_mobile_base_only.urdf", 2, -0.2, {}, {}, true},
+  };
+  return classes;
+}
+
+// URDF models loaded by one scenario, shared by every robot of the same class (meshes once).
+using UrdfCache = std::map<std::string, UrdfRobot>;
+
+AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std::string& type,
+                             const std::string& data_dir, UrdfCache& cache) {
+  std::shared_ptr<const collision::RobotModel> model;
+  std::vector<double> default_lower, default_upper;
+  bool yaml_limits = true;
   if (type == "DiskRobot") {
     const double radius = r.number("radius", 1.0), height = r.number("height", 0.3);
     if (!(radius > 0)) r.fail("radius", "must be > 0");
@@ -192,18 +227,51 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
   } else if (type == "MobileCar") {
     model = std::make_shared<collision::RobotModel>(collision::makeMobileCar());
   } else {
-    r.fail("name", "unknown robot type '" + type + "' (this build knows DiskRobot, SphereRobot, CubeRobot, MobileCar, MultiRobot)");
+    const auto& classes = urdfClasses();
+    const auto it = std::find_if(classes.begin(), classes.end(), [&](const UrdfClass& c) { return type == c.name; });
+    if (it == classes.end()) {
+      std::string known = "DiskRobot, SphereRobot, CubeRobot, MobileCar, MultiRobot";
+      for (const auto& c : classes) known += std::string(", ") + c.name;
+      r.fail("name", "unknown robot type '" + type + "' (this build knows " + known + ")");
+    }
+    UrdfRobotOptions options;
+    options.type_name = it->name;
+    options.dof = it->dof;
+    options.angle_coordinates = it->angles;
+    options.bounds = it->bounds;
+    if (it->root_z) options.root_translation = Eigen::Vector3d(0.0, 0.0, *it->root_z);
+    if (r.has("translation")) options.root_translation = vec3(r.numbers("translation", 3));
+    const std::string field = r.has("urdf_filename") ? "urdf_filename" : "name";
+    const std::string file = r.has("urdf_filename") ? r.text("urdf_filename") : it->file;
+    const fs::path path = resolveDataFile(file, data_dir, r.file());
+    std::string cache_key = path.string() + "|" + type;
+    if (options.root_translation)
+      for (int i = 0; i < 3; ++i) cache_key += "|" + std::to_string((*options.root_translation)[i]);
+    auto hit = cache.find(cache_key);
+    if (hit == cache.end()) {
+      try {
+        hit = cache.emplace(cache_key, loadUrdfRobot(path.string(), options)).first;
+      } catch (const UrdfError& e) {
+        r.fail(field, e.what());
+      }
+    }
+    model = hit->second.model;
+    default_lower = hit->second.lower;
+    default_upper = hit->second.upper;
+    yaml_limits = it->yaml_limits;
   }
   const int dims = model->translationDims();
-  const auto lower = r.numbers("lower_limits", dims);
-  const auto upper = r.numbers("upper_limits", dims);
+  const bool from_yaml = yaml_limits && (default_lower.empty() || r.has("lower_limits") || r.has("upper_limits"));
+  const auto lower = from_yaml ? r.numbers("lower_limits", dims) : default_lower;
+  const auto upper = from_yaml ? r.numbers("upper_limits", dims) : default_upper;
   for (int i = 0; i < dims; ++i)
     if (!(lower[i] < upper[i])) r.fail("upper_limits", "each upper limit must exceed its lower limit");
   AtomicRobot robot{key, model, model->makeSpace(lower, upper, 0)};
   return robot;
 }
 
-std::map<std::string, RobotEntry> loadRobots(const Reader& root) {
+std::map<std::string, RobotEntry> loadRobots(const Reader& root, const std::string& data_dir) {
+  UrdfCache urdf_cache;
   if (!root.has("robots")) root.fail("robots", "missing required field");
   const YAML::Node robots = root.node()["robots"];
   if (!robots.IsMap() || robots.size() == 0) root.fail("robots", "expected a non-empty map of robots");
@@ -221,7 +289,7 @@ std::map<std::string, RobotEntry> loadRobots(const Reader& root) {
       e.members = r.strings("robots");
       if (e.members.empty()) r.fail("robots", "a MultiRobot needs at least one robot");
     } else {
-      e.atomic = buildAtomicRobot(r, key, type);
+      e.atomic = buildAtomicRobot(r, key, type, data_dir, urdf_cache);
     }
     entries[key] = std::move(e);
   }
@@ -274,6 +342,103 @@ void flattenEntry(const Reader& root, const std::map<std::string, RobotEntry>& e
   }
 }
 
+// Projections that drop DoFs of a robot (its rotation, its arm): the child robot stands on the
+// first coordinates of the parent robot, so its space must be the parent's first component(s).
+// The X... variants change the last robot of a composite and keep the others.
+struct DropRule {
+  const char* name;
+  bool last_of_composite;
+  std::vector<std::string> parent_signature;  ///< components, "R*" any R^n; "..." anything after
+  int child_dims;                             ///< -1: as many as the parent's first component
+};
+
+const std::vector<DropRule>& dropRules() {
+  static const std::vector<DropRule> rules = {
+      {"Projection_RNSO2_RN", false, {"R*", "SO2"}, -1},       {"Projection_R3SO2_R3", false, {"R3", "SO2"}, 3},
+      {"Projection_XR3SO2_XR3", true, {"R3", "SO2"}, 3},       {"Projection_R3R2SO2_R3", false, {"R3", "R2", "SO2"}, 3},
+      {"Projection_XR3R2SO2_XR3", true, {"R3", "R2", "SO2"}, 3}, {"Projection_SE2RN_R2", false, {"R2", "SO2", "..."}, 2},
+      {"Projection_XSE2RN_XR2", true, {"R2", "SO2", "..."}, 2},
+  };
+  return rules;
+}
+
+const DropRule* findDropRule(const std::string& name) {
+  for (const auto& rule : dropRules())
+    if (name == rule.name) return &rule;
+  return nullptr;
+}
+
+std::vector<std::string> signature(const spaces::Space& space) {
+  std::vector<std::string> out;
+  for (const auto& c : space.components()) {
+    switch (c.kind) {
+      case spaces::ComponentKind::Real: out.push_back("R" + std::to_string(c.size)); break;
+      case spaces::ComponentKind::SO2: out.push_back("SO2"); break;
+      case spaces::ComponentKind::SO3: out.push_back("SO3"); break;
+      case spaces::ComponentKind::ReedsShepp: out.push_back("RS"); break;
+    }
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string s;
+  for (const auto& p : parts) s += (s.empty() ? "" : " x ") + p;
+  return s;
+}
+
+bool matchesSignature(const std::vector<std::string>& sig, const std::vector<std::string>& pattern) {
+  std::size_t i = 0;
+  for (; i < pattern.size(); ++i) {
+    if (pattern[i] == "...") return true;
+    if (i >= sig.size()) return false;
+    if (pattern[i] == "R*" ? sig[i].rfind('R', 0) != 0 || sig[i] == "RS" : sig[i] != pattern[i]) return false;
+  }
+  return i == sig.size();
+}
+
+void addDropEdge(const Reader& root, const std::map<std::string, RobotEntry>& entries, const std::string& field,
+                 const DropRule& rule, engine::FibrationTree& tree, int parent_node, const RobotEntry& parent,
+                 const RobotEntry& child, std::map<std::string, int>& node_of) {
+  auto fail = [&](const std::string& message) { throw ScenarioError(root.file(), field + ".connection", message); };
+  if (node_of.count(child.key)) fail("robot " + child.key + " already is a node of the tree (a cycle or a second parent)");
+  std::vector<const RobotEntry*> parent_atoms, child_atoms;
+  flattenEntry(root, entries, parent, parent_atoms);
+  flattenEntry(root, entries, child, child_atoms);
+  if (parent_atoms.size() != child_atoms.size())
+    fail(std::string(rule.name) + " maps each robot of " + parent.key + " to one of " + child.key + ", but they have " +
+         std::to_string(parent_atoms.size()) + " and " + std::to_string(child_atoms.size()) + " robots");
+  if (!rule.last_of_composite && parent_atoms.size() != 1)
+    fail(std::string(rule.name) + " takes a single robot; " + parent.key + " holds " + std::to_string(parent_atoms.size()) +
+         " (use the X... variant for a composite)");
+  std::vector<engine::NodeRobot> robots;
+  for (std::size_t a = 0; a < child_atoms.size(); ++a) {
+    const engine::NodeRobot& over = tree.node(parent_node).robots[a];
+    const AtomicRobot& p = parent_atoms[a]->atomic;
+    const AtomicRobot& c = child_atoms[a]->atomic;
+    std::vector<int> axes = over.root_axes;
+    if (a + 1 < child_atoms.size()) {
+      if (p.model->typeName() != c.model->typeName() || p.space.storageSize() != c.space.storageSize())
+        fail("robot " + child_atoms[a]->key + " must be the same kind of robot as " + parent_atoms[a]->key +
+             " (only the last robot drops DoFs)");
+    } else {
+      const auto ps = signature(p.space), cs = signature(c.space);
+      if (!matchesSignature(ps, rule.parent_signature))
+        fail(std::string(rule.name) + " needs a parent robot on " + joined(rule.parent_signature) + "; " +
+             parent_atoms[a]->key + " (" + p.model->typeName() + ") lives on " + joined(ps));
+      const int dims = rule.child_dims > 0 ? rule.child_dims : p.space.components().front().size;
+      if (cs.size() != 1 || cs[0] != "R" + std::to_string(dims))
+        fail(std::string(rule.name) + " needs a child robot on R" + std::to_string(dims) + "; " + child_atoms[a]->key + " (" +
+             c.model->typeName() + ") lives on " + joined(cs));
+      axes.resize(static_cast<std::size_t>(dims));
+    }
+    robots.push_back({child_atoms[a]->key, c.model, c.space, std::move(axes)});
+  }
+  const int child_node = tree.addNode(child.key, std::move(robots));
+  tree.connect(parent_node, child_node);
+  node_of[child.key] = child_node;
+}
+
 // The `projections` section as a fibration tree, read as the original front-end reads it:
 // ProjectionMultiRobot with one child is a sequential fibration onto the parent's member of that
 // name (or the first member of the same type and size); with two or more children, child k is the
@@ -287,6 +452,7 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
   struct Edge {
     std::string field, parent;
     std::vector<std::string> children;
+    const DropRule* drop = nullptr;  ///< set for the projections that drop DoFs of a robot
   };
   std::vector<Edge> edges;
   for (auto it = projections.begin(); it != projections.end(); ++it) {
@@ -305,8 +471,16 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       if (c.size() != 2) r.fail("connection", "expected [parent, child]");
       e.parent = c[0];
       e.children = {c[1]};
+    } else if (const DropRule* rule = findDropRule(type)) {
+      const auto c = r.strings("connection");
+      if (c.size() != 2) r.fail("connection", "expected [parent, child]");
+      e.parent = c[0];
+      e.children = {c[1]};
+      e.drop = rule;
     } else {
-      r.fail("name", "projection type '" + type + "' is not supported by this build (known: ProjectionMultiRobot, ProjectionSubspace)");
+      std::string known = "ProjectionMultiRobot, ProjectionSubspace";
+      for (const auto& rule : dropRules()) known += std::string(", ") + rule.name;
+      r.fail("name", "projection type '" + type + "' is not supported by this build (known: " + known + ")");
     }
     for (const std::string& k : e.children)
       if (!entries.count(k)) r.fail("children", "unknown robot '" + k + "'");
@@ -322,6 +496,12 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       const Edge& e = edges[i];
       const RobotEntry& parent = entries.at(e.parent);
       const int parent_node = node_of.at(e.parent);
+      if (e.drop) {
+        addDropEdge(root, entries, e.field, *e.drop, tree, parent_node, parent, entries.at(e.children[0]), node_of);
+        done[i] = true;
+        progress = true;
+        continue;
+      }
       if (!parent.composite)
         throw ScenarioError(root.file(), e.field, "parent " + e.parent + " is a single robot: dropping its DoFs needs a projection type this build does not have yet");
       // Where each member of the parent starts among the parent node's robots.
@@ -462,7 +642,7 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
   loadObstacles(root, *world, options.data_dir);
   p.world = world;
 
-  const auto entries = loadRobots(root);
+  const auto entries = loadRobots(root, options.data_dir);
   std::string root_key;
   const auto flat = flattenRoot(root, entries, &root_key);
   int config_offset = 0;

@@ -7,9 +7,10 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
-namespace fibtree::scenarios::detail {
+namespace fibtree::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
@@ -41,65 +42,251 @@ void collectMesh(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
   for (unsigned c = 0; c < node->mNumChildren; ++c) collectMesh(scene, node->mChildren[c], transform, scale, vertices, triangles);
 }
 
+// urdfdom rejects an unknown joint type with a message on the console only; name it here.
+void checkJointTypes(const std::string& text, const std::string& path) {
+  static const std::set<std::string> known = {"revolute", "continuous", "prismatic", "fixed", "floating", "planar"};
+  const std::regex tag(R"(<joint\b([^>]*)>)");
+  const std::regex type_attr(R"(\btype\s*=\s*["']([^"']*)["'])");
+  const std::regex name_attr(R"(\bname\s*=\s*["']([^"']*)["'])");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it) {
+    const std::string attrs = (*it)[1];
+    std::smatch type, name;
+    if (!std::regex_search(attrs, type, type_attr)) continue;  // <joint name=".."/> inside <transmission>
+    if (known.count(type[1])) continue;
+    const std::string joint = std::regex_search(attrs, name, name_attr) ? std::string(name[1]) : "?";
+    throw UrdfError(path + ": joint '" + joint + "': unknown joint type '" + std::string(type[1]) + "'");
+  }
+}
+
+urdf::ModelInterfaceSharedPtr readUrdf(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw UrdfError(path + ": URDF file not found");
+  std::ifstream in(path);
+  if (!in) throw UrdfError(path + ": cannot read the URDF file");
+  std::stringstream text;
+  text << in.rdbuf();
+  checkJointTypes(text.str(), path);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model || !model->getRoot()) throw UrdfError(path + ": not a valid URDF");
+  return model;
+}
+
+// Meshes named by one URDF, each loaded once.
+class MeshCache {
+ public:
+  explicit MeshCache(fs::path folder) : folder_(std::move(folder)) {}
+  const collision::Shape& get(const urdf::Mesh& m) {
+    std::string file = m.filename;
+    if (file.rfind("package://", 0) == 0) {
+      const auto slash = file.find('/', 10);
+      file = slash == std::string::npos ? std::string() : file.substr(slash + 1);
+    }
+    const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : folder_ / file;
+    const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+    const std::string key = path.string() + "|" + std::to_string(scale.x()) + "," + std::to_string(scale.y()) + "," +
+                            std::to_string(scale.z());
+    auto it = shapes_.find(key);
+    if (it == shapes_.end()) it = shapes_.emplace(key, loadMesh(path.string(), scale)).first;
+    return it->second;
+  }
+
+ private:
+  fs::path folder_;
+  std::map<std::string, collision::Shape> shapes_;
+};
+
+struct LinkShape {
+  collision::Shape shape;
+  Eigen::Isometry3d origin;  ///< in the link frame
+};
+
+std::vector<LinkShape> collisionShapes(const urdf::Link& link, MeshCache& meshes) {
+  std::vector<urdf::CollisionSharedPtr> elements = link.collision_array;
+  if (elements.empty() && link.collision) elements.push_back(link.collision);
+  std::vector<LinkShape> out;
+  for (const auto& c : elements) {
+    if (!c || !c->geometry) continue;
+    const Eigen::Isometry3d at = toIsometry(c->origin);
+    switch (c->geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+        out.push_back({collision::Shape::box({b.dim.x, b.dim.y, b.dim.z}), at});
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+        out.push_back({collision::Shape::cylinder(cy.radius, cy.length), at});
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        const auto& sp = static_cast<const urdf::Sphere&>(*c->geometry);
+        out.push_back({collision::Shape::sphere(sp.radius), at});
+        break;
+      }
+      case urdf::Geometry::MESH: out.push_back({meshes.get(static_cast<const urdf::Mesh&>(*c->geometry)), at}); break;
+    }
+  }
+  return out;
+}
+
+bool hasCollision(const urdf::Link& link) { return link.collision || !link.collision_array.empty(); }
+
+bool isAxis(const urdf::Vector3& a, double x, double y, double z) {
+  return std::abs(a.x - x) < 1e-9 && std::abs(a.y - y) < 1e-9 && std::abs(a.z - z) < 1e-9;
+}
+
+bool pureTranslation(const Eigen::Isometry3d& t) { return t.linear().isIdentity(1e-9); }
+
 }  // namespace
 
 collision::Shape loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw ImportError(path + ": mesh file not found");
+  if (!fs::is_regular_file(path, ec)) throw UrdfError(path + ": mesh file not found");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_SortByPType);
   if (!scene || !scene->mRootNode)
-    throw ImportError(path + ": cannot read the mesh (" + std::string(importer.GetErrorString()) + ")");
+    throw UrdfError(path + ": cannot read the mesh (" + std::string(importer.GetErrorString()) + ")");
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> triangles;
   collectMesh(scene, scene->mRootNode, aiMatrix4x4(), scale, vertices, triangles);
-  if (triangles.empty()) throw ImportError(path + ": the mesh has no triangles");
+  if (triangles.empty()) throw UrdfError(path + ": the mesh has no triangles");
+  for (const auto& v : vertices)
+    if (!v.allFinite()) throw UrdfError(path + ": the mesh has a non-finite vertex");
   return collision::Shape::mesh(std::move(vertices), std::move(triangles));
 }
 
+UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options) {
+  const urdf::ModelInterfaceSharedPtr urdf = readUrdf(path);
+  const std::string where = path + ": ";
+  if (options.dof < 0) throw UrdfError(where + "a robot cannot have a negative number of coordinates");
+  MeshCache meshes(fs::path(path).parent_path());
+
+  // The base: leading prismatic x, y (z) joints and a yaw, along an unbranched chain of empty links.
+  using collision::BaseJoint;
+  urdf::LinkConstSharedPtr frame_link = urdf->getRoot();
+  std::vector<urdf::JointConstSharedPtr> base_joints;
+  while (static_cast<int>(base_joints.size()) < options.dof && !hasCollision(*frame_link) &&
+         frame_link->child_joints.size() == 1) {
+    const urdf::JointConstSharedPtr j = frame_link->child_joints.front();
+    const std::size_t n = base_joints.size();
+    const bool turns = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
+    const bool yaw_ok = turns && isAxis(j->axis, 0, 0, 1) &&
+                        (j->type == urdf::Joint::CONTINUOUS || options.angle_coordinates.count(static_cast<int>(n)));
+    const bool z_pris = j->type == urdf::Joint::PRISMATIC && isAxis(j->axis, 0, 0, 1);
+    bool take = false;
+    if (n == 0) take = j->type == urdf::Joint::PRISMATIC && isAxis(j->axis, 1, 0, 0);
+    if (n == 1) take = j->type == urdf::Joint::PRISMATIC && isAxis(j->axis, 0, 1, 0);
+    if (n == 2) take = z_pris || yaw_ok;
+    if (n == 3) take = yaw_ok && base_joints[2]->type == urdf::Joint::PRISMATIC;
+    if (!take) break;
+    base_joints.push_back(j);
+    frame_link = urdf->getLink(j->child_link_name);
+    if (!frame_link) throw UrdfError(where + "joint '" + j->name + "': child link missing");
+  }
+  if (base_joints.size() == 1) {  // one slide alone is no base: keep it in the chain
+    base_joints.clear();
+    frame_link = urdf->getRoot();
+  }
+  BaseJoint base = BaseJoint::Fixed;
+  switch (base_joints.size()) {
+    case 2: base = BaseJoint::Planar; break;
+    case 3: base = base_joints[2]->type == urdf::Joint::PRISMATIC ? BaseJoint::Spatial : BaseJoint::PlanarYaw; break;
+    case 4: base = BaseJoint::SpatialYaw; break;
+    default: break;
+  }
+  UrdfRobot out;
+  Eigen::Vector3d base_offset = Eigen::Vector3d::Zero();
+  const int translations = base == BaseJoint::Fixed ? 0 : (base == BaseJoint::Planar || base == BaseJoint::PlanarYaw ? 2 : 3);
+  for (std::size_t k = 0; k < base_joints.size(); ++k) {
+    const auto& j = base_joints[k];
+    const Eigen::Isometry3d origin = k == 0 && options.root_translation
+                                         ? Eigen::Isometry3d(Eigen::Translation3d(*options.root_translation))
+                                         : toIsometry(j->parent_to_joint_origin_transform);
+    if (!pureTranslation(origin))
+      throw UrdfError(where + "joint '" + j->name + "': a base joint's origin may not rotate (unsupported)");
+    base_offset += origin.translation();
+    if (static_cast<int>(k) < translations) {
+      if (!j->limits || !(j->limits->lower < j->limits->upper))
+        throw UrdfError(where + "joint '" + j->name + "': a prismatic joint needs limits with lower < upper");
+      out.lower.push_back(j->limits->lower);
+      out.upper.push_back(j->limits->upper);
+    }
+  }
+  auto model = std::make_shared<collision::RobotModel>(options.type_name, base, base_offset);
+
+  // The chain below the robot frame, depth first: the order in which DART numbers the DoFs.
+  int dof_index = static_cast<int>(base_joints.size());
+  bool any_geometry = false;
+  auto attach = [&](const urdf::Link& link, int frame) {
+    for (auto& s : collisionShapes(link, meshes)) {
+      model->addLink(link.name, std::move(s.shape), s.origin, frame);
+      any_geometry = true;
+    }
+  };
+  auto visit = [&](auto&& self, const urdf::LinkConstSharedPtr& link, int frame) -> void {
+    attach(*link, frame);
+    for (const auto& j : link->child_joints) {
+      const urdf::LinkConstSharedPtr child = urdf->getLink(j->child_link_name);
+      if (!child) throw UrdfError(where + "joint '" + j->name + "': child link missing");
+      collision::Joint joint;
+      joint.name = j->name;
+      joint.parent_frame = frame;
+      const bool first_of_robot = base_joints.empty() && link == urdf->getRoot() && j == link->child_joints.front();
+      joint.origin = first_of_robot && options.root_translation
+                         ? Eigen::Isometry3d(Eigen::Translation3d(*options.root_translation))
+                         : toIsometry(j->parent_to_joint_origin_transform);
+      joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      switch (j->type) {
+        case urdf::Joint::FIXED: joint.type = collision::Joint::Type::Fixed; break;
+        case urdf::Joint::REVOLUTE: joint.type = collision::Joint::Type::Revolute; break;
+        case urdf::Joint::CONTINUOUS: joint.type = collision::Joint::Type::Continuous; break;
+        case urdf::Joint::PRISMATIC: joint.type = collision::Joint::Type::Prismatic; break;
+        default: throw UrdfError(where + "joint '" + j->name + "': floating and planar joints are not supported");
+      }
+      if (joint.type != collision::Joint::Type::Fixed) {
+        const int coordinate = dof_index++;
+        joint.driven = coordinate < options.dof;
+        joint.angle = joint.type == collision::Joint::Type::Continuous || options.angle_coordinates.count(coordinate) > 0;
+        if (joint.driven && !joint.angle) {
+          if (const auto it = options.bounds.find(coordinate); it != options.bounds.end()) {
+            joint.lower = it->second.first;
+            joint.upper = it->second.second;
+          } else if (j->limits && j->limits->lower < j->limits->upper) {
+            joint.lower = j->limits->lower;
+            joint.upper = j->limits->upper;
+          } else {
+            throw UrdfError(where + "joint '" + j->name + "': needs limits with lower < upper");
+          }
+        }
+      }
+      int child_frame = 0;
+      try {
+        child_frame = model->addJoint(std::move(joint));
+      } catch (const std::invalid_argument& e) {
+        throw UrdfError(where + e.what());
+      }
+      self(self, child, child_frame);
+    }
+  };
+  visit(visit, frame_link, 0);
+  if (dof_index < options.dof)
+    throw UrdfError(where + "has " + std::to_string(dof_index) + " movable joints, " + options.type_name + " needs " +
+                    std::to_string(options.dof));
+  if (!any_geometry) throw UrdfError(where + "no link has collision geometry");
+  out.model = std::move(model);
+  return out;
+}
+
+namespace detail {
+
 std::vector<PlacedShape> importUrdfCollision(const std::string& urdf_path) {
-  std::ifstream in(urdf_path);
-  if (!in) throw ImportError(urdf_path + ": URDF file not found");
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) throw ImportError(urdf_path + ": not a valid URDF");
-  const fs::path folder = fs::path(urdf_path).parent_path();
+  const urdf::ModelInterfaceSharedPtr model = readUrdf(urdf_path);
+  MeshCache meshes(fs::path(urdf_path).parent_path());
   std::vector<PlacedShape> shapes;
   // Walk the links from the root, composing joint origins (all joints at zero).
   auto visit = [&](auto&& self, const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& pose) -> void {
-    std::vector<urdf::CollisionSharedPtr> elements = link->collision_array;
-    if (elements.empty() && link->collision) elements.push_back(link->collision);
-    for (const auto& c : elements) {
-      if (!c || !c->geometry) continue;
-      const Eigen::Isometry3d at = pose * toIsometry(c->origin);
-      switch (c->geometry->type) {
-        case urdf::Geometry::BOX: {
-          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
-          shapes.push_back({link->name, collision::Shape::box({b.dim.x, b.dim.y, b.dim.z}), at});
-          break;
-        }
-        case urdf::Geometry::CYLINDER: {
-          const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
-          shapes.push_back({link->name, collision::Shape::cylinder(cy.radius, cy.length), at});
-          break;
-        }
-        case urdf::Geometry::SPHERE: {
-          const auto& sp = static_cast<const urdf::Sphere&>(*c->geometry);
-          shapes.push_back({link->name, collision::Shape::sphere(sp.radius), at});
-          break;
-        }
-        case urdf::Geometry::MESH: {
-          const auto& m = static_cast<const urdf::Mesh&>(*c->geometry);
-          std::string file = m.filename;
-          if (file.rfind("package://", 0) == 0) file = file.substr(file.find('/', 10) + 1);
-          const fs::path path = fs::path(file).is_absolute() ? fs::path(file) : folder / file;
-          shapes.push_back({link->name, loadMesh(path.string(), {m.scale.x, m.scale.y, m.scale.z}), at});
-          break;
-        }
-      }
-    }
+    for (auto& s : collisionShapes(*link, meshes)) shapes.push_back({link->name, std::move(s.shape), pose * s.origin});
     for (const auto& joint : link->child_joints) {
       const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
       if (child) self(self, child, pose * toIsometry(joint->parent_to_joint_origin_transform));
@@ -109,4 +296,5 @@ std::vector<PlacedShape> importUrdfCollision(const std::string& urdf_path) {
   return shapes;
 }
 
-}  // namespace fibtree::scenarios::detail
+}  // namespace detail
+}  // namespace fibtree::scenarios

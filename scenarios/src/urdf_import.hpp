@@ -6,14 +6,11 @@
 #include <vector>
 
 #include "fibtree/collision/world.hpp"
+#include "fibtree/scenarios/urdf.hpp"
 
 namespace fibtree::scenarios::detail {
 
-/// A problem with a URDF or mesh file; the message names the file.
-class ImportError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using ImportError = UrdfError;
 
 struct PlacedShape {
   std::string link;
@@ -24,8 +21,5 @@ struct PlacedShape {
 /// Every collision element of every link, placed with the joints at their zero positions.
 /// Mesh file names resolve against the URDF's folder ("package://" prefixes are dropped).
 std::vector<PlacedShape> importUrdfCollision(const std::string& urdf_path);
-
-/// A triangle mesh (STL, OBJ, DAE, ... anything assimp reads), scaled per axis.
-collision::Shape loadMesh(const std::string& path, const Eigen::Vector3d& scale);
 
 }  // namespace fibtree::scenarios::detail
