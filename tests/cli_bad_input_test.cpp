@@ -53,6 +53,13 @@ class BadInput : public ::testing::Test {
     std::ofstream(file) << text;
     return file.string();
   }
+  // A file next to the scenarios (URDFs and meshes they name).
+  std::string writeAux(const std::string& name, const std::string& text) {
+    const fs::path file = fs::temp_directory_path() / ("fibtree-bad-input-" + std::to_string(::getpid())) / name;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << text;
+    return file.string();
+  }
   static std::string replace(std::string text, const std::string& from, const std::string& to) {
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
@@ -207,5 +214,95 @@ TEST_F(BadInput, AProjectionBelowNoNodeOfTheTree) {
 }
 
 TEST_F(BadInput, UnknownTreeChoice) { expectBadInput("solve " + write(kTree) + " --tree forest", "--tree", "forest"); }
+
+// Two mobile bases from a URDF of the test's own (the original's MobileKukaBase class).
+const char* kUrdfBase = R"(<?xml version="1.0"?>
+<robot name="base">
+  <link name="world"/>
+  <link name="lx"/>
+  <link name="ly"/>
+  <link name="body"><collision><geometry>GEOMETRY</geometry></collision></link>
+  <joint name="x" type="prismatic"><parent link="world"/><child link="lx"/><axis xyz="1 0 0"/><limit lower="-5" upper="5" effort="1" velocity="1"/></joint>
+  <joint name="y" type="prismatic"><parent link="lx"/><child link="ly"/><axis xyz="0 1 0"/><limit lower="-5" upper="5" effort="1" velocity="1"/></joint>
+  <joint name="yaw" type="JOINT_TYPE"><parent link="ly"/><child link="body"/><axis xyz="0 0 1"/></joint>
+</robot>
+)";
+
+const char* kUrdfProbe = R"(name: UrdfProbe
+obstacles:
+  Post: {type: box, position: [0, 0, 0], size: [1, 1, 1]}
+robots:
+  Pair: {name: MultiRobot, robots: [A, B], root: True}
+  A: {name: MobileKukaBase, urdf_filename: URDF_FILE}
+  B: {name: MobileKukaBase, urdf_filename: URDF_FILE}
+problem:
+  start: {type: joint, config: [-3, -3, 3, 3]}
+  goal: {type: joint, config: [3, -3, -3, 3], threshold: 0.2}
+)";
+
+class BadUrdf : public BadInput {
+ protected:
+  std::string scenario(const std::string& urdf_file, const std::string& yaml = kUrdfProbe) {
+    std::string text = yaml;
+    for (auto at = text.find("URDF_FILE"); at != std::string::npos; at = text.find("URDF_FILE"))
+      text.replace(at, 9, urdf_file);
+    return write(text);
+  }
+  std::string urdf(const std::string& name, const std::string& geometry = R"(<cylinder radius="0.25" length="0.1"/>)",
+                   const std::string& joint_type = "continuous") {
+    return writeAux(name, replace(replace(kUrdfBase, "GEOMETRY", geometry), "JOINT_TYPE", joint_type));
+  }
+};
+
+TEST_F(BadUrdf, TheValidUrdfProbeSolves) {
+  urdf("probe_base.urdf");
+  const CliRun run = runCli("solve " + scenario("probe_base.urdf") + " --time-limit 20 --seed 1 --quiet");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+TEST_F(BadUrdf, MissingUrdf) {
+  const std::string f = scenario("no_such_robot.urdf");
+  expectBadInput("solve " + f, "robots.A.urdf_filename", "no_such_robot.urdf");
+}
+
+TEST_F(BadUrdf, MissingMesh) {
+  urdf("mesh_missing.urdf", R"(<mesh filename="meshes/no_such_mesh.stl"/>)");
+  expectBadInput("solve " + scenario("mesh_missing.urdf"), "robots.A.urdf_filename", "no_such_mesh.stl");
+}
+
+TEST_F(BadUrdf, UnreadableMesh) {
+  writeAux("meshes/garbage.stl", std::string("solid nothing\n\x7f\x01 not a mesh at all\n", 40));
+  urdf("mesh_garbage.urdf", R"(<mesh filename="meshes/garbage.stl"/>)");
+  expectBadInput("solve " + scenario("mesh_garbage.urdf"), "robots.A.urdf_filename", "garbage.stl");
+}
+
+TEST_F(BadUrdf, UnknownJointType) {
+  urdf("screw_joint.urdf", R"(<cylinder radius="0.25" length="0.1"/>)", "screw");
+  expectBadInput("solve " + scenario("screw_joint.urdf"), "robots.A.urdf_filename", "unknown joint type 'screw'");
+}
+
+TEST_F(BadUrdf, ARobotWithoutCollisionGeometry) {
+  // A collision element without geometry: the robot would be invisible to every check.
+  std::string text = replace(kUrdfBase, "<collision><geometry>GEOMETRY</geometry></collision>", "");
+  writeAux("no_geometry.urdf", replace(text, "JOINT_TYPE", "continuous"));
+  expectBadInput("solve " + scenario("no_geometry.urdf"), "robots.A.urdf_filename", "no link has collision geometry");
+}
+
+TEST_F(BadUrdf, ConfigOfTheWrongLength) {
+  urdf("probe_base.urdf");
+  const std::string f = scenario("probe_base.urdf", replace(kUrdfProbe, "config: [-3, -3, 3, 3]", "config: [-3, -3, 0, 3, 3, 0]"));
+  expectBadInput("solve " + f, "problem.start.config", "has 6 values, the root robot has 4 DoF");
+}
+
+TEST_F(BadUrdf, ADofDroppingProjectionBetweenTheWrongRobots) {
+  urdf("probe_base.urdf");
+  std::string yaml = replace(kUrdfProbe, "problem:", R"(  Disk: {name: DiskRobot, radius: 0.2, lower_limits: [-5, -5], upper_limits: [5, 5]}
+projections:
+  Split: {name: ProjectionMultiRobot, parent: Pair, children: [A, B]}
+  Drop: {name: Projection_SE2RN_R2, connection: [A, Disk]}
+problem:)");
+  const std::string f = scenario("probe_base.urdf", yaml);
+  expectBadInput("solve " + f, "projections.Drop.connection", "Projection_SE2RN_R2 needs a parent robot on R2 x SO2");
+}
 
 }  // namespace

@@ -30,6 +30,8 @@ std::vector<fs::path> referenceFiles(const std::string& set, const std::string& 
 struct Expect {
   std::string set, prefix;
   int robots, dof;
+  int decomposition_nodes = 0;   ///< 0: the root and one node per robot
+  int prioritization_nodes = 0;  ///< 0: one node per robot
 };
 
 class ReferenceFiles : public ::testing::TestWithParam<Expect> {};
@@ -49,10 +51,10 @@ TEST_P(ReferenceFiles, LoadUnchanged) {
     const std::string name = f.filename().string();
     if (name.find("Decomposition") != std::string::npos && name.find("simplified") == std::string::npos) {
       EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Parallel);
-      EXPECT_EQ(p.tree.size(), e.robots + 1);
+      EXPECT_EQ(p.tree.size(), e.decomposition_nodes ? e.decomposition_nodes : e.robots + 1);
     }
     if (name.find("Prioritization") != std::string::npos) {
-      EXPECT_EQ(p.tree.size(), e.robots);  // a chain down to one robot
+      EXPECT_EQ(p.tree.size(), e.prioritization_nodes ? e.prioritization_nodes : e.robots);  // a chain
       EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
     }
   }
@@ -65,7 +67,14 @@ INSTANTIATE_TEST_SUITE_P(Sets, ReferenceFiles,
                                            Expect{"01_multirobots_easy", "01_MultiDisks_Decomposition.", 8, 16},
                                            Expect{"01_multirobots_easy", "01_MultiDisks_Prioritization", 8, 16},
                                            Expect{"02_multirobots_hard", "01_CubeRobots", 8, 24},
-                                           Expect{"01_multirobots_easy", "04_ReedsSheppSimple", 4, 12}),
+                                           Expect{"01_multirobots_easy", "04_ReedsSheppSimple", 4, 12},
+                                           // Robots from URDF and meshes; their trees also drop DoFs
+                                           // (FRONTEND-NOTES 3.6, 3.7, 3.10-3.12 count the factors).
+                                           Expect{"01_multirobots_easy", "02_DroneCoordination", 8, 32, 17, 16},
+                                           Expect{"01_multirobots_easy", "03_MobileNavigation", 6, 60, 13, 12},
+                                           Expect{"02_multirobots_hard", "02_Drones", 16, 96, 33, 32},
+                                           Expect{"02_multirobots_hard", "03_MobileRobotForest", 4, 40, 9, 8},
+                                           Expect{"02_multirobots_hard", "04_Warehouse", 5, 15}),
                          [](const auto& info) {
                            std::string s = info.param.set + "_" + info.param.prefix;
                            for (char& c : s)
