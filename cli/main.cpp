@@ -1,7 +1,8 @@
-// fibtree: the command-line front end (solve, list, check, bench).
+// fibtree: the command-line front end (solve, list, tree, check, render, bench).
 // Exit codes: 0 solved / valid, 1 not solved / invalid path, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -129,9 +130,8 @@ int runList() {
   return 0;
 }
 
-int runCheck(const std::string& scenario, const std::string& result_file, double resolution, const std::string& data_dir) {
-  if (!(resolution > 0) || !std::isfinite(resolution)) return badInput("--resolution: must be a positive number");
-  const engine::Problem problem = loadScenario(scenario, data_dir);
+// The `path` of a result file as root states; returns an exit code (0 when it could be read).
+int readResultPath(const std::string& result_file, const engine::Problem& problem, std::vector<std::vector<double>>& states) {
   std::ifstream in(result_file);
   if (!in) return badInput(result_file + ": (file): cannot open the result file");
   nlohmann::json j;
@@ -142,7 +142,6 @@ int runCheck(const std::string& scenario, const std::string& result_file, double
   }
   if (!j.is_object() || !j.contains("path") || !j["path"].is_array())
     return badInput(result_file + ": path: missing or not a list of configurations");
-  std::vector<std::vector<double>> states;
   for (std::size_t i = 0; i < j["path"].size(); ++i) {
     const auto& c = j["path"][i];
     const std::string field = "path[" + std::to_string(i) + "]";
@@ -157,6 +156,32 @@ int runCheck(const std::string& scenario, const std::string& result_file, double
                       std::to_string(problem.space.dof()) + " DoF");
     states.push_back(problem.space.fromConfig(config));
   }
+  return 0;
+}
+
+int runRender(const std::string& scenario, const std::string& result_file, const std::string& out_dir, int frames,
+              const std::string& data_dir) {
+  const engine::Problem problem = loadScenario(scenario, data_dir);
+  engine::Result result;
+  if (const int code = readResultPath(result_file, problem, result.path)) return code;
+  if (result.path.empty()) return badInput(result_file + ": path: is empty, nothing to render");
+  result.planner = "render of " + result_file;
+  result.status = engine::Status::Exact;
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return badInput("--out: cannot create the folder " + out_dir + " (" + ec.message() + ")");
+  cli::writeSceneSvg(problem, result, (std::filesystem::path(out_dir) / "scene.svg").string());
+  const auto files = cli::writeRenderFrames(problem, result, out_dir, frames);
+  std::printf("wrote %s/scene.svg and %zu frames (%s ... %s)\n", out_dir.c_str(), files.size(), files.front().c_str(),
+              files.back().c_str());
+  return 0;
+}
+
+int runCheck(const std::string& scenario, const std::string& result_file, double resolution, const std::string& data_dir) {
+  if (!(resolution > 0) || !std::isfinite(resolution)) return badInput("--resolution: must be a positive number");
+  const engine::Problem problem = loadScenario(scenario, data_dir);
+  std::vector<std::vector<double>> states;
+  if (const int code = readResultPath(result_file, problem, states)) return code;
   const engine::PathCheck check = engine::checkPath(problem, states, resolution);
   if (check.valid) {
     std::printf("valid: %zu states, every segment checked at %.2g of each robot's extent\n", states.size(), resolution);
@@ -234,6 +259,15 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--resolution", check_resolution, "Check step as a fraction of each robot's extent");
   check_cmd->add_option("--data-dir", check_data_dir, "Folder that scenario file names resolve against");
 
+  std::string render_scenario, render_result, render_out = "render", render_data_dir;
+  int render_frames = 24;
+  auto* render_cmd = app.add_subcommand("render", "Draw a result's path as one SVG per evenly spaced moment");
+  render_cmd->add_option("scenario", render_scenario, "Built-in scenario name or YAML file")->required();
+  render_cmd->add_option("result", render_result, "Result JSON (only its 'path' key is read)")->required();
+  render_cmd->add_option("--out", render_out, "Output folder (default render/)");
+  render_cmd->add_option("--frames", render_frames, "Number of frames (default 24)")->check(numberAtLeast(1, true));
+  render_cmd->add_option("--data-dir", render_data_dir, "Folder that scenario file names resolve against");
+
   cli::BenchOptions bench;
   std::string bench_planners, bench_threads;
   auto* bench_cmd = app.add_subcommand("bench", "Benchmark planners on scenarios");
@@ -273,6 +307,7 @@ int main(int argc, char** argv) {
       std::fputs((tree_dot ? tree.dot() : tree.describe()).c_str(), stdout);
       return 0;
     }
+    if (*render_cmd) return runRender(render_scenario, render_result, render_out, render_frames, render_data_dir);
     if (*check_cmd) return runCheck(check_scenario, check_result, check_resolution, check_data_dir);
     if (*bench_cmd) {
       auto split = [](const std::string& s) {

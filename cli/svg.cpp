@@ -3,6 +3,8 @@
 // mapped to pixels here (y flipped), so text is never drawn through a mirroring transform.
 #include "svg.hpp"
 
+#include <filesystem>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -280,7 +282,8 @@ bool isFloor(const collision::Obstacle& o, double robots_lowest_z, const Vec2& w
 
 }  // namespace
 
-void writeSceneSvg(const engine::Problem& problem, const engine::Result& result, const std::string& path) {
+void writeSceneSvg(const engine::Problem& problem, const engine::Result& result, const std::string& path,
+                   const std::vector<double>* robots_at, const std::string& caption) {
   // ---- what to draw, and the scene's extent ----
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for (const auto& r : problem.robots) {
@@ -354,7 +357,7 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
     << " &#8211; " << escapeXml(engine::toString(result.status)) << "</text>\n";
   s << "<text x=\"" << px(view.left) << "\" y=\"46\" font-size=\"12\" fill=\"#555\">" << problem.robots.size()
     << " robots, " << problem.space.dof() << " DoF, " << time_buf << ", path of " << result.path.size()
-    << " states; seen from +z</text>\n";
+    << " states; seen from +z" << (caption.empty() ? "" : "; ") << escapeXml(caption) << "</text>\n";
 
   // Grid and axis ticks, in world units.
   const double step = niceStep(std::max(extent.x(), extent.y()), 8);
@@ -405,6 +408,15 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
     }
   }
   s << "</g>\n";
+  if (robots_at) {
+    s << "<g id=\"robots\">\n";
+    for (std::size_t r = 0; r < problem.robots.size(); ++r) {
+      const std::string c = colour(r);
+      for (const auto& f : robotFootprints(problem.robots[r], *robots_at))
+        drawFootprint(s, f, view, "fill=\"" + c + "\" fill-opacity=\"0.75\" stroke=\"#222\" stroke-width=\"1\"");
+    }
+    s << "</g>\n";
+  }
 
   // Frame, ticks and labels.
   s << "<rect x=\"" << px(view.left) << "\" y=\"" << px(view.top) << "\" width=\"" << px(plot_w) << "\" height=\""
@@ -557,6 +569,38 @@ void writeSuccessGraph(const std::vector<SuccessCurve>& curves, const SuccessGra
   }
   s << "</g>\n</svg>\n";
   writeFile(s.str(), path);
+}
+
+std::vector<std::string> writeRenderFrames(const engine::Problem& problem, const engine::Result& result,
+                                           const std::string& dir, int frames) {
+  if (frames < 1) throw std::invalid_argument("--frames: must be >= 1");
+  std::filesystem::create_directories(dir);
+  const auto& path = result.path;
+  // Cumulative length along the path, so frames are evenly spaced in motion, not in states.
+  std::vector<double> at_state(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    at_state[i] = at_state[i - 1] + problem.space.distance(path[i - 1].data(), path[i].data());
+  const double total = path.empty() ? 0.0 : at_state.back();
+  std::vector<std::string> files;
+  std::vector<double> q = path.empty() ? problem.start : path.front();
+  for (int k = 0; k < frames; ++k) {
+    const double s = frames == 1 ? 0.0 : total * k / (frames - 1);
+    if (path.size() >= 2) {
+      std::size_t i = 1;
+      while (i + 1 < path.size() && at_state[i] < s) ++i;
+      const double span = at_state[i] - at_state[i - 1];
+      const double t = span > 0 ? std::clamp((s - at_state[i - 1]) / span, 0.0, 1.0) : 1.0;
+      problem.space.interpolate(path[i - 1].data(), path[i].data(), t, q.data());
+    }
+    char name[32], caption[64];
+    std::snprintf(name, sizeof name, "frame_%03d.svg", k);
+    std::snprintf(caption, sizeof caption, "frame %d of %d, %.0f%% of the path", k + 1, frames,
+                  total > 0 ? 100.0 * s / total : 0.0);
+    const std::string file = (std::filesystem::path(dir) / name).string();
+    writeSceneSvg(problem, result, file, &q, caption);
+    files.push_back(file);
+  }
+  return files;
 }
 
 }  // namespace fibtree::cli

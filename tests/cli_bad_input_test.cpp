@@ -305,4 +305,30 @@ problem:)");
   expectBadInput("solve " + f, "projections.Drop.connection", "Projection_SE2RN_R2 needs a parent robot on R2 x SO2");
 }
 
+TEST_F(BadInput, RenderWritesOneSvgPerFrameAndTheScene) {
+  const std::string scenario = write(kValid);
+  const std::string result = writeAux("render-result.json", "");
+  CliRun run = runCli("solve " + scenario + " --time-limit 20 --seed 1 --quiet --output " + result);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const fs::path out = fs::path(result).parent_path() / "render-frames";
+  fs::remove_all(out);
+  run = runCli("render " + scenario + " " + result + " --frames 5 --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (int k = 0; k < 5; ++k) {
+    const fs::path frame = out / ("frame_00" + std::to_string(k) + ".svg");
+    ASSERT_TRUE(fs::exists(frame)) << frame;
+    std::ifstream in(frame);
+    const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(svg.find("<g id=\"robots\">"), std::string::npos);
+    EXPECT_NE(svg.find("frame " + std::to_string(k + 1) + " of 5"), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(out / "frame_005.svg"));
+  EXPECT_TRUE(fs::exists(out / "scene.svg"));
+}
+
+TEST_F(BadInput, RenderOfAResultWithoutPath) {
+  const std::string result = writeAux("render-no-path.json", R"({"solved": false})");
+  expectBadInput("render " + write(kValid) + " " + result, "render-no-path.json", "path");
+}
+
 }  // namespace
