@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 FIBTREE := $(BUILD_DIR)/bin/fibtree
 
-.PHONY: deps configure build demo test test-asan test-tsan clean
+.PHONY: deps configure build demo test test-reference test-asan test-tsan clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -19,12 +19,18 @@ demo: build
 	@mkdir -p demo
 	$(FIBTREE) solve disks-in-crossing --seed 1 --output demo/result.json --svg demo/result.svg
 
+# The authors' mesh scenarios take minutes each (mesh-mesh checks): `make test-reference` runs them.
+REFERENCE_SLOW := ReferenceMeshSlow
+
 test: build
-	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -E '$(REFERENCE_SLOW)'
+
+test-reference: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j1 -R '$(REFERENCE_SLOW)'
 
 # Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
 # (flat planners in 12-24 dimensions, minutes under instrumentation); the concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|TheMeshMazeSolves
+SLOW_TESTS := StructuralFlatSlow|TheMeshMazeSolves|ReferenceMeshSlow
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches
 
 test-asan: deps

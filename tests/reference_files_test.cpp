@@ -104,3 +104,45 @@ TEST(ReferenceFiles, TheMeshMazeSolvesWithAPathValidInTheMesh) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every reference scenario of sets 00-02 solves unchanged with its meshes (decomposition and
+// prioritization files; the flat _None files are the flat planners' benchmark). Minutes each with
+// mesh-mesh checks, so the suite carries the slow label and CI skips it; the note records a run.
+class ReferenceMeshSlow : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ReferenceMeshSlow, SolvesWithAPathValidAtThePlannersResolution) {
+  SKIP_WITHOUT_REFERENCE();
+  const fs::path file = kReference / "scenarios" / GetParam();
+  const auto p = scenarios::loadFile(file.string());
+  engine::PlannerSettings settings;
+  settings.seed = 1;
+  settings.time_limit_s = 600;
+  settings.threads = 2;
+  const auto r = engine::solve(p, settings);
+  ASSERT_TRUE(r.solved()) << file << ": " << engine::toString(r.status) << " after " << r.time_s << " s";
+  std::printf("[ solved   ] %s in %.2f s\n", GetParam().c_str(), r.time_s);
+  // Mesh links are not grown by the safety margin, so the guarantee is the planner's resolution.
+  const auto check = engine::checkPath(p, r.path, 0.001);
+  EXPECT_TRUE(check.valid) << check.reason;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sets, ReferenceMeshSlow,
+    ::testing::Values("00_disks/04_DisksInMaze.yaml", "01_multirobots_easy/02_DroneCoordination_Decomposition.yaml",
+                      "01_multirobots_easy/02_DroneCoordination_Prioritization.yaml",
+                      "01_multirobots_easy/03_MobileNavigation_Decomposition.yaml",
+                      "01_multirobots_easy/03_MobileNavigation_Prioritization.yaml",
+                      "02_multirobots_hard/02_Drones_Decomposition.yaml",
+                      "02_multirobots_hard/03_MobileRobotForest_Decomposition.yaml",
+                      "02_multirobots_hard/03_MobileRobotForest_Prioritization.yaml",
+                      "02_multirobots_hard/04_Warehouse_Decomposition.yaml",
+                      "02_multirobots_hard/04_Warehouse_Prioritization.yaml"),
+    [](const auto& info) {
+      std::string s = info.param.substr(info.param.find('/') + 1);
+      s = s.substr(0, s.find('.'));
+      return s;
+    });
+
+}  // namespace
