@@ -248,4 +248,32 @@ TEST(UrdfMesh, ErrorsNameTheFile) {
   EXPECT_THROW(scenarios::loadMesh(garbage.string(), Eigen::Vector3d::Ones()), scenarios::UrdfError);
 }
 
+TEST(UrdfMesh, GrownMeshLinksKeepTheirMarginAsClearance) {
+  // A mesh cannot be grown like a primitive; the grown model keeps the margin as a distance.
+  const fs::path stl = writeFile("meshes/cube.stl", unitCubeStl());
+  collision::RobotModel cube("MeshCube", collision::BaseJoint::Spatial);
+  cube.addLink("cube", scenarios::loadMesh(stl.string(), Eigen::Vector3d::Ones()), Eigen::Isometry3d::Identity());
+  const collision::RobotModel grown = cube.inflated(0.1);
+  EXPECT_DOUBLE_EQ(grown.links()[0].clearance, 0.1);
+  auto world = std::make_shared<collision::World>();
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = Eigen::Vector3d(2.0, 0.0, 0.0);
+  world->add("Post", collision::Shape::box({1.0, 1.0, 1.0}), at);  // its face at x = 1.5
+  spaces::Space space;
+  const std::vector<double> lo = {-5, -5, -5}, hi = {5, 5, 5};
+  space.addReal(lo, hi, 0);
+  auto check = [&](const collision::RobotModel& model, double x) {
+    const collision::ValidityChecker checker(space, world, {{std::make_shared<collision::RobotModel>(model), 0}});
+    collision::CollisionContext ctx;
+    const std::vector<double> q = {x, 0.0, 0.0};
+    return checker.isValid(q.data(), ctx);
+  };
+  // The cube's face at x + 0.5: gaps of 0.05 and 0.2 to the post.
+  EXPECT_TRUE(check(cube, 0.95));
+  EXPECT_FALSE(check(grown, 0.95));
+  EXPECT_TRUE(check(grown, 0.8));
+  EXPECT_FALSE(check(cube, 1.1));  // overlapping faces: a contact for both
+  EXPECT_FALSE(check(grown, 1.1));
+}
+
 }  // namespace

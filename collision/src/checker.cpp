@@ -1,6 +1,7 @@
 #include "fibtree/collision/checker.hpp"
 
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,10 @@ namespace fibtree::collision {
 struct CollisionContext::Scratch {
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
+  fcl::DistanceRequestd distance_request;
+  fcl::DistanceResultd distance_result;
   std::vector<Eigen::Isometry3d> link_poses;
+  std::vector<Eigen::Isometry3d> bound_poses;  // meshes' bounding boxes
   std::vector<Eigen::Vector3d> link_lo, link_hi;   // per-link world bounds
   std::vector<Eigen::Vector3d> robot_lo, robot_hi;  // per-robot world bounds
   std::vector<double> interpolated;
@@ -75,6 +79,17 @@ inline bool shapesCollide(const Shape& sa, const Geometry& ga, const Eigen::Isom
   return fclCollide(ga, ta, gb, tb, request, result);
 }
 
+// Contact, or closer than `clearance` (mesh links keep their safety margin as a distance).
+inline bool linksHit(const Shape& sa, const Geometry& ga, const Eigen::Isometry3d& ta, const Shape& sb,
+                     const Geometry& gb, const Eigen::Isometry3d& tb, double clearance,
+                     const fcl::CollisionRequestd& request, fcl::CollisionResultd& result,
+                     const fcl::DistanceRequestd& distance_request, fcl::DistanceResultd& distance_result) {
+  if (shapesCollide(sa, ga, ta, sb, gb, tb, request, result)) return true;
+  if (clearance <= 0.0) return false;
+  distance_result.clear();
+  return fcl::distance(&ga, ta, &gb, tb, distance_request, distance_result) < clearance;
+}
+
 }  // namespace
 
 bool shapesIntersect(const Shape& a, const Eigen::Isometry3d& pose_a, const Shape& b, const Eigen::Isometry3d& pose_b) {
@@ -118,6 +133,7 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
   CollisionContext::Scratch& s = *ctx.scratch_;
   if (s.link_poses.size() != link_count_) {
     s.link_poses.resize(link_count_);
+    s.bound_poses.resize(link_count_);
     s.link_lo.resize(link_count_);
     s.link_hi.resize(link_count_);
     s.robot_lo.resize(robots_.size());
@@ -133,19 +149,21 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
       const Link& link = model.links()[l];
       const std::size_t k = first_link_[r] + l;
       if (link.shape.type == Shape::Type::Mesh) {
-        const Eigen::Vector3d c = s.link_poses[k].translation();
-        const double rad = link.shape_radius;
-        s.link_lo[k] = c.array() - rad;
-        s.link_hi[k] = c.array() + rad;
+        s.bound_poses[k] = s.link_poses[k] * Eigen::Translation3d(link.bound_centre);
+        link.bound.worldBounds(s.bound_poses[k], s.link_lo[k], s.link_hi[k]);  // clearance included
       } else {
         link.shape.worldBounds(s.link_poses[k], s.link_lo[k], s.link_hi[k]);
       }
       rlo = rlo.cwiseMin(s.link_lo[k]);
       rhi = rhi.cwiseMax(s.link_hi[k]);
-      // Robot against the world, link by link, behind an AABB test.
+      // Robot against the world, link by link, behind an AABB test (and a box test for meshes).
       for (const Obstacle& o : obstacles) {
         if (!overlaps(s.link_lo[k], s.link_hi[k], o.aabb_lo, o.aabb_hi)) continue;
-        if (shapesCollide(link.shape, *link.geometry, s.link_poses[k], o.shape, *o.geometry, o.pose, s.request, s.result)) {
+        if (link.bound_geometry && !shapesCollide(link.bound, *link.bound_geometry, s.bound_poses[k], o.shape, *o.geometry,
+                                                  o.pose, s.request, s.result))
+          continue;
+        if (linksHit(link.shape, *link.geometry, s.link_poses[k], o.shape, *o.geometry, o.pose, link.clearance, s.request, s.result,
+                     s.distance_request, s.distance_result)) {
           if (why) *why = "robot " + std::to_string(r) + " (" + model.typeName() + ") hits obstacle " + o.name;
           return false;
         }
@@ -165,8 +183,17 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
         for (std::size_t j = 0; j < lb.size(); ++j) {
           const std::size_t kb = first_link_[b] + j;
           if (!overlaps(s.link_lo[ka], s.link_hi[ka], s.link_lo[kb], s.link_hi[kb])) continue;
-          if (shapesCollide(la[i].shape, *la[i].geometry, s.link_poses[ka], lb[j].shape, *lb[j].geometry, s.link_poses[kb],
-                            s.request, s.result)) {
+          if (la[i].bound_geometry || lb[j].bound_geometry) {
+            // Boxes (grown by the clearances) first: apart, the links are apart too.
+            const bool a_box = la[i].bound_geometry != nullptr, b_box = lb[j].bound_geometry != nullptr;
+            if (!shapesCollide(a_box ? la[i].bound : la[i].shape, a_box ? *la[i].bound_geometry : *la[i].geometry,
+                               a_box ? s.bound_poses[ka] : s.link_poses[ka], b_box ? lb[j].bound : lb[j].shape,
+                               b_box ? *lb[j].bound_geometry : *lb[j].geometry, b_box ? s.bound_poses[kb] : s.link_poses[kb],
+                               s.request, s.result))
+              continue;
+          }
+          if (linksHit(la[i].shape, *la[i].geometry, s.link_poses[ka], lb[j].shape, *lb[j].geometry, s.link_poses[kb],
+                       la[i].clearance + lb[j].clearance, s.request, s.result, s.distance_request, s.distance_result)) {
             if (why) *why = "robot " + std::to_string(a) + " hits robot " + std::to_string(b);
             return false;
           }

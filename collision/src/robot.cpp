@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -27,6 +28,18 @@ Eigen::Isometry3d jointMotion(const Joint& joint, double q) {
     case Joint::Type::Fixed: break;
   }
   return m;
+}
+
+// The mesh's box in its own frame, grown by the link's clearance.
+void setMeshBound(Link& link) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& v : link.shape.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  link.bound = Shape::box((hi - lo).array() + 2.0 * link.clearance + 1e-9);
+  link.bound_centre = 0.5 * (lo + hi);
+  link.bound_geometry = link.bound.makeGeometry();
 }
 
 }  // namespace
@@ -90,6 +103,7 @@ void RobotModel::addLink(std::string name, Shape shape, const Eigen::Isometry3d&
   link.shape = std::move(shape);
   link.frame = frame;
   link.offset = offset;
+  if (link.shape.type == Shape::Type::Mesh) setMeshBound(link);
   updateLinkBounds(link);
   bounding_radius_ = std::max(bounding_radius_, link.bounding_radius);
   links_.push_back(std::move(link));
@@ -107,6 +121,10 @@ RobotModel RobotModel::inflated(std::span<const double> margins) const {
   for (std::size_t l = 0; l < out.links_.size(); ++l) {
     Link& link = out.links_[l];
     const double margin = margins[l];
+    if (margin > 0.0 && link.shape.type == Shape::Type::Mesh) {
+      link.clearance += margin;
+      setMeshBound(link);
+    }
     if (margin > 0.0 && link.shape.type != Shape::Type::Mesh) {
       // Links that only move in the plane need the margin in the plane only: growing them in z
       // would make wheels touch floors they clear by millimetres.

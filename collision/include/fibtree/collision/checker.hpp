@@ -75,8 +75,10 @@ class ValidityChecker {
 /// `resolution_fraction` x its extent between two checked states has no point that moves more than
 /// that step (times 1 + its radius when it turns), so growing it by half of that at the checked
 /// states covers every state in between. Paths validated with the grown robots are therefore
-/// valid at any finer resolution with the true ones (mesh links are not grown: for them the
-/// guarantee is only as good as the resolution). `scale` in [0, 1] shrinks the margins.
+/// valid at any finer resolution with the true ones (mesh links keep the margin as a clearance,
+/// checked with distance queries). Each link's margin follows its own lever arms
+/// (RobotModel::linkSweep), so an arm's tip is grown more than its base. `scale` in [0, 1]
+/// shrinks the margins.
 std::vector<RobotPlacement> inflateForResolution(const spaces::Space& space, const std::vector<RobotPlacement>& robots,
                                                  double resolution_fraction, double scale = 1.0);
 

@@ -48,6 +48,14 @@ struct Link {
   double shape_radius = 0.0;     ///< the shape's own bounding radius (cached: meshes are slow)
   double bounding_radius = 0.0;  ///< about the robot frame origin, at any joint values
   bool moves_in_plane = false;   ///< only x, y and rotations about z ever move it
+  /// Distance the link must keep from obstacles and other robots: the safety margin of a mesh,
+  /// which cannot be grown like a primitive (checked with FCL distance queries).
+  double clearance = 0.0;
+  /// Meshes only: a box in the shape's frame that holds the mesh grown by `clearance`; checks try
+  /// it first, since missing the box means missing the mesh.
+  Shape bound;
+  GeometryPtr bound_geometry;
+  Eigen::Vector3d bound_centre = Eigen::Vector3d::Zero();
 };
 
 class RobotModel {
@@ -70,7 +78,7 @@ class RobotModel {
   /// A copy whose primitive links are grown by `margin` on every side the robot can move to:
   /// links that move in the plane only are grown in the plane (upright boxes and cylinders keep
   /// their height, tilted primitives become their grown bounding boxes), the others all round.
-  /// Meshes stay as they are.
+  /// Meshes keep their triangles and must keep `margin` of clearance instead (in every direction).
   RobotModel inflated(double margin) const;
   /// The same with one margin per link.
   RobotModel inflated(std::span<const double> margins) const;
