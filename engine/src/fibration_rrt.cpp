@@ -155,7 +155,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!started[id].exchange(true) && settings.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
-      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx}.run();
+      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
     }
   };
   if (settings.deterministic) {

@@ -154,12 +154,14 @@ void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
 }
 
 VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<double>>& states,
-                               collision::CollisionContext& ctx, bool* reached_goal, std::size_t* valid_count) {
+                               collision::CollisionContext& ctx, bool* reached_goal, std::size_t* valid_count,
+                               const scheduler::StopToken* stop) {
   if (reached_goal) *reached_goal = false;
   std::size_t added = 0;
   VertexId last = from;
   std::vector<double> partial;
   for (const auto& q : states) {
+    if (stop && stop->stopRequested()) break;
     if (!setup_.motion->checkMotion(store_.state(last), q.data(), ctx)) {
       // Keep the segment's valid part: the section stops at its first invalid state.
       const double f = setup_.motion->validFraction(store_.state(last), q.data(), ctx);

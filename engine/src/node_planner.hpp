@@ -120,9 +120,10 @@ class NodePlanner {
   /// segment; of the first invalid segment, its valid part up to the last valid checked state);
   /// returns the last vertex added (`from` if none). Marks the node solved when a state lands in
   /// the goal region, and then reports true through `reached_goal`. `valid_count` counts the
-  /// chain states reached in full.
+  /// chain states reached in full. A tripped `stop` ends the chain between segments.
   VertexId addChain(VertexId from, const std::vector<std::vector<double>>& states, collision::CollisionContext& ctx,
-                    bool* reached_goal, std::size_t* valid_count = nullptr);
+                    bool* reached_goal, std::size_t* valid_count = nullptr,
+                    const scheduler::StopToken* stop = nullptr);
 
   bool solved() const { return goal_vertex_.load(std::memory_order_acquire) != kNoVertex; }
   std::uint64_t iterations() const { return iterations_.load(std::memory_order_relaxed); }

@@ -37,14 +37,14 @@ bool SectionSearch::sequential() {
   chain.push_back(goal);
   bool reached = false;
   std::size_t valid = 0;
-  VertexId last = planner.addChain(0, chain, ctx, &reached, &valid);
-  if (reached) return true;
+  VertexId last = planner.addChain(0, chain, ctx, &reached, &valid, stop);
+  if (reached || stopped()) return reached;
   // Fiber last: follow the base path with the start's fiber, then move the fiber.
   chain.clear();
   for (std::size_t k = 1; k < base.states.size(); ++k) chain.push_back(lift(base.states[k].data(), start));
   chain.push_back(lift(base.states.back().data(), goal));
   chain.push_back(goal);
-  last = planner.addChain(0, chain, ctx, &reached, &valid);
+  last = planner.addChain(0, chain, ctx, &reached, &valid, stop);
   if (reached) return true;
   // Side steps from where the fiber-last section stopped: base waypoint `valid` is next.
   return sideStep(last, base.states, valid + 1, 1);
@@ -52,7 +52,7 @@ bool SectionSearch::sequential() {
 
 bool SectionSearch::sideStep(VertexId from, const std::vector<std::vector<double>>& base, std::size_t next_base,
                              int depth) {
-  if (depth > settings.side_step_depth || next_base >= base.size()) return false;
+  if (depth > settings.side_step_depth || next_base >= base.size() || stopped()) return false;
   const spaces::Space& space = planner.space();
   const std::vector<double> goal = goalReference();
   const int child = tree.node(node).children[0];
@@ -60,13 +60,13 @@ bool SectionSearch::sideStep(VertexId from, const std::vector<std::vector<double
   tree.project(child, planner.store().state(from), base_here.data());
   std::vector<double> fiber(space.storageSize());
   for (int branch = 0; branch < settings.side_step_branching; ++branch) {
-    for (int attempt = 0; attempt < settings.side_step_fiber_tries; ++attempt) {
+    for (int attempt = 0; attempt < settings.side_step_fiber_tries && !stopped(); ++attempt) {
       // Keep the base where it is and move the fiber to a random value: a side step.
       space.sampleUniform(rng, fiber.data());
       const std::vector<double> step = lift(base_here.data(), fiber);
       bool reached = false;
       std::size_t valid = 0;
-      const VertexId side = planner.addChain(from, {step}, ctx, &reached, &valid);
+      const VertexId side = planner.addChain(from, {step}, ctx, &reached, &valid, stop);
       if (reached) return true;
       if (valid == 0) continue;
       // From the side step, follow the rest of the base path with the new fiber (fiber last).
@@ -74,7 +74,7 @@ bool SectionSearch::sideStep(VertexId from, const std::vector<std::vector<double
       for (std::size_t k = next_base; k < base.size(); ++k) chain.push_back(lift(base[k].data(), fiber));
       chain.push_back(lift(base.back().data(), goal));
       chain.push_back(goal);
-      const VertexId last = planner.addChain(side, chain, ctx, &reached, &valid);
+      const VertexId last = planner.addChain(side, chain, ctx, &reached, &valid, stop);
       if (reached) return true;
       if (sideStep(last, base, next_base + valid, depth + 1)) return true;
       break;  // this branch is spent; try the next one
@@ -131,10 +131,11 @@ bool SectionSearch::parallel() {
   }
   chain.push_back(goal);
   bool reached = false;
-  planner.addChain(0, chain, ctx, &reached);
+  planner.addChain(0, chain, ctx, &reached, nullptr, stop);
   if (reached) return true;
   // One robot after another along its whole path, over bounded unique orders.
   for (const auto& order : permutations(static_cast<int>(k))) {
+    if (stopped()) return false;
     chain.clear();
     std::vector<double> q = start;
     for (int j : order) {
@@ -145,7 +146,7 @@ bool SectionSearch::parallel() {
       }
     }
     chain.push_back(goal);
-    planner.addChain(0, chain, ctx, &reached);
+    planner.addChain(0, chain, ctx, &reached, nullptr, stop);
     if (reached) return true;
   }
   return false;

@@ -22,6 +22,8 @@ struct SectionSearch {
   const PlannerSettings& settings;
   spaces::Rng& rng;
   collision::CollisionContext& ctx;
+  /// Checked between segments: a section search over mesh robots can take seconds.
+  const scheduler::StopToken* stop = nullptr;
 
   /// Runs the search; returns true when it reached the node's goal (the node is then solved).
   bool run();
@@ -36,6 +38,7 @@ struct SectionSearch {
   bool sideStep(VertexId from, const std::vector<std::vector<double>>& base, std::size_t next_base, int depth);
   std::vector<double> lift(const double* base_state, const std::vector<double>& fiber_template) const;
   std::vector<double> goalReference() const;
+  bool stopped() const { return stop && stop->stopRequested(); }
 };
 
 }  // namespace fibtree::engine::detail
