@@ -55,6 +55,17 @@ std::vector<Case> treeCases() {
   };
 }
 
+// The five scenarios with URDF robots (primitives covering the original meshes), decomposition
+// trees as the scenario files give them. Seeds fixed; the limit is generous (240 s).
+std::vector<Case> urdfCases() {
+  using T = engine::TreeChoice;
+  return {{"airship-coordination-decomposition", T::Scenario, 1, 2},
+          {"mobile-navigation-decomposition", T::Scenario, 1, 2},
+          {"drones-in-pipe-decomposition", T::Scenario, 1, 2},
+          {"forest-decomposition", T::Scenario, 1, 2},
+          {"warehouse-decomposition", T::Scenario, 1, 2}};
+}
+
 // Root-only trees: flat RRT in 12-24 dimensions, tens of seconds each (label: slow).
 std::vector<Case> flatCases() {
   using T = engine::TreeChoice;
@@ -70,7 +81,22 @@ const auto kName = [](const auto& info) {
 };
 
 INSTANTIATE_TEST_SUITE_P(Structural, FibrationRrtSolves, ::testing::ValuesIn(treeCases()), kName);
+INSTANTIATE_TEST_SUITE_P(StructuralUrdf, FibrationRrtSolves, ::testing::ValuesIn(urdfCases()), kName);
 INSTANTIATE_TEST_SUITE_P(StructuralFlatSlow, FibrationRrtSolves, ::testing::ValuesIn(flatCases()), kName);
+
+TEST(Catalogue, HoldsTheEightStructuralScenariosWithTheirTrees) {
+  for (const std::string name : {"multi-disks", "airship-coordination", "mobile-navigation", "reeds-shepp", "cube-robots",
+                                 "drones-in-pipe", "forest", "warehouse"})
+    for (const std::string variant : {"", "-decomposition", "-prioritization"}) {
+      const std::string file = std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + variant + ".yaml";
+      SCOPED_TRACE(file);
+      ASSERT_TRUE(std::filesystem::exists(file));
+      const engine::Problem p = scenarios::loadFile(file);
+      if (variant == "-decomposition") EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Parallel);
+      if (variant == "-prioritization") EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
+      if (variant.empty()) EXPECT_EQ(p.tree.size(), 1);
+    }
+}
 
 TEST(FibrationRrt, ARootOnlyTreeIsPlanNodeAlone) {
   const engine::Problem problem =

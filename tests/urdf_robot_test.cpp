@@ -135,7 +135,9 @@ class KukaChain : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     const fs::path file = fs::path(GetParam()) / "robots/kuka_lwr/kuka_endeffector_mobile.urdf";
-    if (!fs::exists(file)) GTEST_SKIP() << file << " absent";
+    // The project ships its own KUKA file; the authors' is checked when ../shared is there.
+    if (!fs::exists(file) && GetParam() == FIBTREE_REFERENCE_DIR) GTEST_SKIP() << file << " absent";
+    ASSERT_TRUE(fs::exists(file)) << file;
     scenarios::UrdfRobotOptions o;
     o.type_name = "MobileKukaRobot";
     o.dof = 10;
