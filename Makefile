@@ -29,8 +29,10 @@ test-reference: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j1 -R '$(REFERENCE_SLOW)'
 
 # Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
-# (flat planners in 12-24 dimensions, minutes under instrumentation); the concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|TheMeshMazeSolves|ReferenceMeshSlow
+# (flat planners in 12-24 dimensions and the URDF scenarios' 30-96-DoF solves, minutes under
+# instrumentation; the URDF code itself runs there through its unit and bad-input tests); the
+# concurrency tests under TSan.
+SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches
 
 test-asan: deps

@@ -59,11 +59,11 @@ std::vector<Case> treeCases() {
 // trees as the scenario files give them. Seeds fixed; the limit is generous (240 s).
 std::vector<Case> urdfCases() {
   using T = engine::TreeChoice;
-  return {{"airship-coordination-decomposition", T::Scenario, 1, 2},
-          {"mobile-navigation-decomposition", T::Scenario, 1, 2},
+  return {{"airship-coordination-decomposition", T::Scenario, 2, 2},
+          {"mobile-navigation-decomposition", T::Scenario, 3, 2},
           {"drones-in-pipe-decomposition", T::Scenario, 1, 2},
           {"forest-decomposition", T::Scenario, 1, 2},
-          {"warehouse-decomposition", T::Scenario, 1, 2}};
+          {"warehouse-decomposition", T::Scenario, 3, 2}};
 }
 
 // Root-only trees: flat RRT in 12-24 dimensions, tens of seconds each (label: slow).
