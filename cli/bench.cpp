@@ -108,11 +108,12 @@ RunRecord record(const engine::Problem& problem, const engine::Result& r, int ru
 
 // ---- the OMPL benchmark log --------------------------------------------------------------------
 
-// OMPL's base::PlannerStatus values, in its order (the log stores the index), then fibtree's two
+// OMPL's base::PlannerStatus values, in its order (the log stores the index), then fibtree's
 // outcomes OMPL has no value for.
 constexpr const char* kStatusNames[] = {"Unknown status", "Invalid start", "Invalid goal", "Unrecognized goal type",
                                         "Timeout",        "Approximate solution", "Exact solution", "Crash",
-                                        "Abort",          "Vertex limit",  "Invalid input"};
+                                        "Abort",          "Vertex limit",  "Invalid input",
+                                        "Memory limit"};
 
 int omplStatusIndex(engine::Status s) {
   switch (s) {
@@ -122,6 +123,7 @@ int omplStatusIndex(engine::Status s) {
     case engine::Status::Cancelled: return 8;
     case engine::Status::VertexLimit: return 9;
     case engine::Status::InvalidInput: return 10;
+    case engine::Status::MemoryLimit: return 11;
   }
   return 0;
 }

@@ -1,11 +1,15 @@
 // fibtree: the command-line front end (solve, list, check, bench).
 // Exit codes: 0 solved / valid, 1 not solved / invalid path, 2 bad input.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
+#include <time.h>
+#include <unistd.h>
 
 #include "bench.hpp"
 #include "fibtree/engine/path_check.hpp"
@@ -18,6 +22,7 @@ namespace {
 
 using namespace fibtree;
 constexpr int kExitBadInput = 2;
+using Clock = std::chrono::steady_clock;
 
 int badInput(const std::string& message) {
   std::cerr << "fibtree: " << message << "\n";
@@ -43,8 +48,34 @@ struct SolveOptions {
   bool no_section_search = false;
   bool deterministic = false;
   std::optional<std::size_t> max_vertices;
+  std::optional<double> max_memory_mb;
   bool quiet = false;
 };
+
+// When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
+// --time-limit also covers exec and the dynamic loading before main() (tens of ms with OMPL,
+// assimp, TBB). Resolution one tick (10 ms); `now` where /proc is missing or disagrees.
+Clock::time_point processStart(Clock::time_point now) {
+  std::ifstream in("/proc/self/stat");
+  std::string stat;
+  std::getline(in, stat);
+  const auto name_end = stat.rfind(')');  // the command name may hold spaces
+  timespec boot{};
+  if (name_end == std::string::npos || clock_gettime(CLOCK_BOOTTIME, &boot) != 0) return now;
+  std::istringstream fields(stat.substr(name_end + 1));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i) {
+    if (i < 22) continue;
+    const double started_s = std::strtod(field.c_str(), nullptr) / static_cast<double>(sysconf(_SC_CLK_TCK));
+    const double age_s = static_cast<double>(boot.tv_sec) + 1e-9 * static_cast<double>(boot.tv_nsec) - started_s;
+    if (age_s >= 0.0 && age_s < 10.0)
+      return now - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(age_s));
+  }
+  return now;
+}
+
+// Share of --time-limit kept back for writing the result (JSON, SVG): a few ms in practice.
+constexpr double kOutputShare = 0.02;
 
 // Fills the Fibration-RRT choices of `settings` from option strings; returns an error or "".
 std::string applyTreeOptions(const std::string& tree, const std::string& goal_mode, const std::string& selector,
@@ -61,7 +92,8 @@ std::string applyTreeOptions(const std::string& tree, const std::string& goal_mo
   return {};
 }
 
-int runSolve(const SolveOptions& o) {
+// `call_start`: when the process began. --time-limit covers the whole call: loading, solving, output.
+int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   const auto planner = engine::parsePlanner(o.planner);
   if (!planner) return badInput("--planner: unknown planner '" + o.planner + "'");
   const engine::Problem problem = loadScenario(o.scenario, o.data_dir);
@@ -75,12 +107,17 @@ int runSolve(const SolveOptions& o) {
   settings.section_search = !o.no_section_search;
   settings.deterministic = o.deterministic;
   if (o.max_vertices) settings.max_vertices = *o.max_vertices;
+  settings.max_memory_mb = o.max_memory_mb;
   settings.section_search_set = o.no_section_search;
   settings.goal_mode_set = o.goal_mode_given;
   settings.selector_set = o.selector_given;
   if (const std::string error = applyTreeOptions(o.tree, o.goal_mode, o.selector, settings); !error.empty())
     return badInput(error);
-  const engine::Result result = engine::solve(problem, settings);
+  // The solve ends early enough to write the result files within the budget as well.
+  scheduler::StopToken stop;
+  stop.setDeadline(call_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                    std::min(o.time_limit_s, 1e9) * (1.0 - kOutputShare))));
+  const engine::Result result = engine::solve(problem, settings, &stop);
   if (result.status == engine::Status::InvalidInput) return badInput(problem.source + ": " + result.message);
   const nlohmann::json json = cli::resultToJson(problem, result, {o.scenario, o.seed, o.threads});
   if (!o.output.empty()) cli::writeJson(json, o.output);
@@ -130,7 +167,8 @@ int runList() {
 }
 
 int runCheck(const std::string& scenario, const std::string& result_file, double resolution, const std::string& data_dir) {
-  if (!(resolution > 0) || !std::isfinite(resolution)) return badInput("--resolution: must be a positive number");
+  if (!(resolution > 0) || !std::isfinite(resolution) || resolution > 1)
+    return badInput("--resolution: must be a number in (0, 1]");
   const engine::Problem problem = loadScenario(scenario, data_dir);
   std::ifstream in(result_file);
   if (!in) return badInput(result_file + ": (file): cannot open the result file");
@@ -190,6 +228,7 @@ CLI::Validator numberAtLeast(double lo, bool inclusive) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const Clock::time_point call_start = processStart(Clock::now());
   CLI::App app{"fibtree: multi-robot motion planning with fibration trees"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "fibtree 0.1.0");
@@ -212,6 +251,8 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--no-section-search", solve.no_section_search, "Skip the path-section search");
   solve_cmd->add_option("--max-vertices", solve.max_vertices, "Bound on each tree's vertices (status vertex-limit)")
       ->check(numberAtLeast(1, true));
+  solve_cmd->add_option("--max-memory", solve.max_memory_mb, "Bound on the trees' memory in MB (status memory-limit)")
+      ->check(numberAtLeast(0, false));
   solve_cmd->add_flag("--deterministic", solve.deterministic,
                       "Bit-identical results for a seed at any thread count (fibration-rrt)");
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
@@ -262,7 +303,7 @@ int main(int argc, char** argv) {
     if (*solve_cmd) {
       solve.goal_mode_given = goal_mode_opt->count() > 0;
       solve.selector_given = selector_opt->count() > 0;
-      return runSolve(solve);
+      return runSolve(solve, call_start);
     }
     if (*list_cmd) return runList();
     if (*tree_cmd) {

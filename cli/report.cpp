@@ -18,6 +18,7 @@ nlohmann::json resultToJson(const engine::Problem& problem, const engine::Result
   j["iterations"] = result.iterations;
   j["vertices"] = result.vertices;
   j["collision_checks"] = result.collision_checks;
+  j["tree_bytes"] = result.tree_bytes;
   j["goal_distance"] = result.goal_distance;
   j["range"] = result.range;
   j["goal_bias"] = result.goal_bias;

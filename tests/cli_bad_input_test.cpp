@@ -1,35 +1,21 @@
 // Bad input reaches the user as exit code 2 and one line naming the file and the field.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <array>
 #include <unistd.h>
-#include <cstdio>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
+
+#include "cli_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun runCli(const std::string& args) {
-  const std::string command = std::string(FIBTREE_CLI_PATH) + " " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) run.output += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using fibtree::testing::CliRun;
+using fibtree::testing::runCli;
 
 // A valid two-disk scenario; tests break one piece of it at a time.
 const char* kValid = R"(name: Probe
@@ -139,6 +125,32 @@ TEST_F(BadInput, NonNumericValue) {
 TEST_F(BadInput, NegativeTimeLimit) { expectBadInput("solve " + write(kValid) + " --time-limit -1", "--time-limit"); }
 
 TEST_F(BadInput, NonNumericTimeLimit) { expectBadInput("solve " + write(kValid) + " --time-limit soon", "--time-limit"); }
+
+// Every numeric option states its range; a value outside it is one line naming the option.
+TEST_F(BadInput, OptionsOutsideTheirRange) {
+  const std::string f = write(kValid);
+  for (const char* option : {"--threads 0", "--threads -2", "--threads 1.5", "--range 0", "--range -1", "--range nan",
+                             "--goal-bias 1.5", "--goal-bias -0.1", "--max-vertices 0", "--max-memory 0",
+                             "--max-memory -10", "--max-memory lots", "--max-memory inf", "--time-limit nan"}) {
+    SCOPED_TRACE(option);
+    const std::string name = std::string(option).substr(0, std::string(option).find(' '));
+    expectBadInput("solve " + f + " " + option, name);
+  }
+}
+
+TEST_F(BadInput, UnknownGoalModeAndSelector) {
+  expectBadInput("solve " + write(kValid) + " --goal-mode sideways", "--goal-mode", "sideways");
+  expectBadInput("solve " + write(kValid) + " --selector dice", "--selector", "dice");
+}
+
+TEST_F(BadInput, CheckResolutionOutsideItsRange) {
+  const fs::path result = fs::temp_directory_path() / "fibtree-any-path.json";
+  std::ofstream(result) << R"({"path": [[-3, -3, 3, 3]]})";
+  for (const char* r : {"0", "-0.001", "2", "nan"}) {
+    SCOPED_TRACE(r);
+    expectBadInput("check " + write(kValid) + " " + result.string() + " --resolution " + r, "--resolution");
+  }
+}
 
 TEST_F(BadInput, UnknownPlanner) { expectBadInput("solve " + write(kValid) + " --planner magic", "--planner", "magic"); }
 

@@ -7,6 +7,7 @@
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "fixtures.hpp"
 
 using namespace fibtree;
 
@@ -80,20 +81,7 @@ TEST(Parallel, SoakAThousandSolvesAtTwoThreadsInOneProcess) {
 TEST(Parallel, CancelStopsATwoThreadSolveQuickly) {
   engine::PlannerSettings settings;
   // Two disks, the goal of one walled in: unsolvable, so only the cancel ends the solve.
-  const engine::Problem problem = scenarios::loadText(R"(name: WalledIn
-obstacles:
-  N: {type: box, position: [3, 1.5, 0], size: [3, 0.4, 1]}
-  S: {type: box, position: [3, -1.5, 0], size: [3, 0.4, 1]}
-  E: {type: box, position: [4.7, 0, 0], size: [0.4, 3.4, 1]}
-  W: {type: box, position: [1.3, 0, 0], size: [0.4, 3.4, 1]}
-robots:
-  Pair: {name: MultiRobot, robots: [A, B], root: True}
-  A: {name: DiskRobot, radius: 0.3, lower_limits: [-5, -5], upper_limits: [5, 5]}
-  B: {name: DiskRobot, radius: 0.3, lower_limits: [-5, -5], upper_limits: [5, 5]}
-problem:
-  start: {type: joint, config: [-3, 0, -3, 3]}
-  goal: {type: joint, config: [3, 0, 3, 3]}
-)", "walled-in");
+  const engine::Problem problem = scenarios::loadText(fibtree::testing::kWalledInPair, "walled-in");
   settings.tree = engine::TreeChoice::Decomposition;
   settings.threads = 2;
   settings.time_limit_s = 60;

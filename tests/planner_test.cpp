@@ -8,6 +8,7 @@
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "fixtures.hpp"
 
 using namespace fibtree;
 
@@ -84,19 +85,7 @@ TEST(Determinism, OneThreadAndAFixedSeedGiveTheIdenticalPath) {
 
 TEST(Stop, ACancelFromAnotherThreadEndsTheSolve) {
   // A goal walled in: unsolvable, so only the cancel can end it.
-  const char* text = R"(name: WalledIn
-obstacles:
-  N: {type: box, position: [3, 1.5, 0], size: [3, 0.4, 1]}
-  S: {type: box, position: [3, -1.5, 0], size: [3, 0.4, 1]}
-  E: {type: box, position: [4.7, 0, 0], size: [0.4, 3.4, 1]}
-  W: {type: box, position: [1.3, 0, 0], size: [0.4, 3.4, 1]}
-robots:
-  D: {name: DiskRobot, radius: 0.3, lower_limits: [-5, -5], upper_limits: [5, 5], root: True}
-problem:
-  start: {type: joint, config: [-3, 0]}
-  goal: {type: joint, config: [3, 0]}
-)";
-  const engine::Problem problem = scenarios::loadText(text, "walled-in");
+  const engine::Problem problem = scenarios::loadText(fibtree::testing::kWalledInDisk, "walled-in");
   for (int threads : {1, 2}) {
     engine::PlannerSettings settings;
     settings.time_limit_s = 60;

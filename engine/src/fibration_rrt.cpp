@@ -99,6 +99,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
                      double root_range, double goal_bias, scheduler::StopToken& stop, Result& result) {
   const int n = tree.size();
   std::vector<std::unique_ptr<NodePlanner>> planners(n);
+  const std::shared_ptr<MemoryBudget> budget = makeBudget(settings);
   int max_state = 0;
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
@@ -123,6 +124,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     setup.range = i == 0 ? root_range : 0.2 * node.space.maxExtent();
     setup.goal_bias = goal_bias;
     setup.max_vertices = settings.max_vertices;
+    setup.budget = budget;
     setup.stop_when_solved = i == 0;
     if (!children.empty()) setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
@@ -174,6 +176,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i = 0; i < n; ++i) {
     result.iterations += planners[i]->iterations();
     result.vertices += planners[i]->vertices();
+    result.tree_bytes += planners[i]->treeBytes();
     result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
                             planners[i]->iterations(), first_solution_s[i].load()});
   }
@@ -184,14 +187,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     result.goal_distance = 0.0;
     return;
   }
-  const scheduler::StopReason reason = stop.reason();
-  result.status = statusOnStop(reason);
-  result.goal_distance = root.pathGoalDistance();
-  const double start_distance = root.setup().goal->distance(problem.start.data());
-  if (result.status == Status::Timeout && root.vertices() > 1 && result.goal_distance < start_distance) {
-    result.status = Status::Approximate;
-    result.path = root.path();
-  }
+  finishUnsolved(root, problem, stop.reason(), result);
 }
 
 }  // namespace fibtree::engine::detail

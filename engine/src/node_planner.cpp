@@ -31,6 +31,11 @@ NodePlanner::NodePlanner(NodeSetup setup)
   if (static_cast<int>(setup_.start.size()) != space_.storageSize())
     throw std::invalid_argument("node planner: the start has the wrong size");
   if (!setup_.goal) throw std::invalid_argument("node planner: no goal region");
+  bytes_per_vertex_ = static_cast<std::size_t>(space_.storageSize()) * sizeof(double) + sizeof(VertexId) + 1 +
+                      NearestIndex::bytesPerVertex(space_.storageSize());
+  // Before the first vertex, so that the store's start chunk counts once as fixed memory.
+  fixed_bytes_ = store_.memoryBytes();
+  if (setup_.budget) setup_.budget->chargeFixed(fixed_bytes_ + bytes_per_vertex_);
   store_.add(setup_.start.data(), kNoVertex);
   index_.update();
   if (setup_.goal->satisfied(setup_.start.data())) publishSolution(0);
@@ -78,8 +83,13 @@ void NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::
       target = extended;
     }
     if (!setup_.motion->checkMotion(near_state, target, ctx)) continue;
+    if (!chargeVertex()) {
+      stop.requestStop(scheduler::StopReason::MemoryLimit);
+      break;
+    }
     const VertexId id = store_.add(target, near);
     if (id == kNoVertex) {
+      refundVertex();
       stop.requestStop(scheduler::StopReason::VertexLimit);
       break;
     }
@@ -139,8 +149,13 @@ void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
     const std::int64_t p = buffer.parents[k];
     const VertexId parent = p >= 0 ? static_cast<VertexId>(p) : buffer.merged_ids[static_cast<std::size_t>(-p - 1)];
     const double* state = buffer.states.data() + k * n;
+    if (!chargeVertex()) {
+      stop.requestStop(scheduler::StopReason::MemoryLimit);
+      return;
+    }
     const VertexId id = store_.add(state, parent);
     if (id == kNoVertex) {
+      refundVertex();
       stop.requestStop(scheduler::StopReason::VertexLimit);
       return;
     }
@@ -163,19 +178,26 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
     if (!setup_.motion->checkMotion(store_.state(last), q.data(), ctx)) {
       // Keep the segment's valid part: the section stops at its first invalid state.
       const double f = setup_.motion->validFraction(store_.state(last), q.data(), ctx);
-      if (f > 0.0) {
+      if (f > 0.0 && chargeVertex()) {
         partial.resize(q.size());
         space_.interpolate(store_.state(last), q.data(), f, partial.data());
         const VertexId id = store_.add(partial.data(), last);
         if (id != kNoVertex) {
           index_.update();
           last = id;
+        } else {
+          refundVertex();
         }
       }
       break;
     }
+    // A full tree or a spent budget ends the chain; the next expand() trips the stop.
+    if (!chargeVertex()) break;
     const VertexId id = store_.add(q.data(), last);
-    if (id == kNoVertex) break;
+    if (id == kNoVertex) {
+      refundVertex();
+      break;
+    }
     index_.update();
     last = id;
     ++added;

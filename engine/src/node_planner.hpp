@@ -87,6 +87,28 @@ struct PathSnapshot {
   void at(const spaces::Space& space, double s, double* out) const;
 };
 
+/// The trees' memory bound of one solve (PlannerSettings::max_memory_mb), shared by its node
+/// planners. Threading: charge() and refund() are called concurrently by every writer.
+class MemoryBudget {
+ public:
+  explicit MemoryBudget(std::size_t limit_bytes) : limit_(limit_bytes) {}
+  /// Books `bytes`; false, and nothing booked, when they would pass the limit.
+  bool charge(std::size_t bytes) {
+    const std::size_t before = used_.fetch_add(bytes, std::memory_order_relaxed);
+    if (before + bytes <= limit_) return true;
+    used_.fetch_sub(bytes, std::memory_order_relaxed);
+    return false;
+  }
+  /// Books what a tree holds from its start, limit or not (the next charge() then fails).
+  void chargeFixed(std::size_t bytes) { used_.fetch_add(bytes, std::memory_order_relaxed); }
+  void refund(std::size_t bytes) { used_.fetch_sub(bytes, std::memory_order_relaxed); }
+  std::size_t used() const { return used_.load(std::memory_order_relaxed); }
+
+ private:
+  const std::size_t limit_;
+  std::atomic<std::size_t> used_{0};
+};
+
 struct NodeSetup {
   std::shared_ptr<const collision::MotionValidator> motion;
   std::vector<double> start;
@@ -94,6 +116,7 @@ struct NodeSetup {
   double range = 1.0;
   double goal_bias = 0.05;
   std::size_t max_vertices = std::size_t{1} << 22;
+  std::shared_ptr<MemoryBudget> budget;  ///< null: no memory bound
   std::shared_ptr<const NodeSampler> sampler;  ///< null: uniform sampling (a leaf)
   /// The root stops at its first solution; nodes below keep growing so that restriction
   /// sampling over their trees eventually covers their whole spaces (completeness).
@@ -105,7 +128,7 @@ class NodePlanner {
   explicit NodePlanner(NodeSetup setup);
 
   /// Runs up to `iterations` RRT iterations; returns early when the node is solved or stop trips.
-  /// Trips `stop` with VertexLimit when the tree is full.
+  /// Trips `stop` with VertexLimit when the tree is full, MemoryLimit when the budget is spent.
   void expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx, ExtendScratch& scratch,
               scheduler::StopToken& stop);
 
@@ -140,6 +163,9 @@ class NodePlanner {
   double pathGoalDistance() const;
   /// State of a vertex of the goal region that the tree reached (null while unsolved).
   const double* goalState() const;
+  /// Bytes the tree holds: the store's first chunk and chunk table, then per vertex the state and
+  /// parent plus the nearest index's estimate (what the memory budget books).
+  std::size_t treeBytes() const { return fixed_bytes_ + vertices() * bytes_per_vertex_; }
 
   ~NodePlanner();
 
@@ -149,6 +175,11 @@ class NodePlanner {
   void drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const;
   void publishSolution(VertexId goal_vertex);
   std::vector<std::vector<double>> pathTo(VertexId v) const;
+  /// Books one more vertex against the budget (true when there is none).
+  bool chargeVertex() { return !setup_.budget || setup_.budget->charge(bytes_per_vertex_); }
+  void refundVertex() {
+    if (setup_.budget) setup_.budget->refund(bytes_per_vertex_);
+  }
 
   NodeSetup setup_;
   const spaces::Space& space_;
@@ -157,6 +188,15 @@ class NodePlanner {
   std::atomic<VertexId> goal_vertex_{kNoVertex};
   std::atomic<const PathSnapshot*> solution_{nullptr};
   std::atomic<std::uint64_t> iterations_{0};
+  std::size_t fixed_bytes_ = 0, bytes_per_vertex_ = 0;
 };
+
+struct Problem;
+struct Result;
+struct PlannerSettings;
+/// Status, goal distance and path of a root planner that ended unsolved for `reason` (planner.cpp).
+void finishUnsolved(const NodePlanner& root, const Problem& problem, scheduler::StopReason reason, Result& result);
+/// The budget all trees of one solve share; null when settings.max_memory_mb is unset.
+std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings);
 
 }  // namespace fibtree::engine

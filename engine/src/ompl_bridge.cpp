@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -311,15 +312,22 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
     planner->setProblemDefinition(pdef);
     planner->setup();
 
+    // OMPL's tree per vertex (estimate): the state's values and wrapper, the motion record, the
+    // nearest-neighbour structure's entry.
+    const std::size_t bytes_per_vertex = 8 * static_cast<std::size_t>(n) + 96;
+    const double memory_limit = settings.max_memory_mb ? *settings.max_memory_mb * (1 << 20) : HUGE_VAL;
     // A plain callback, polled once per iteration: OMPL's timed conditions start a timer thread.
     const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&] {
       if (rrt && rrt->vertexCount() >= settings.max_vertices) stop.requestStop(scheduler::StopReason::VertexLimit);
+      if (rrt && static_cast<double>((rrt->vertexCount() + 1) * bytes_per_vertex) > memory_limit)
+        stop.requestStop(scheduler::StopReason::MemoryLimit);
       return stop.stopRequested();
     }));
 
     result.iterations = bridge->uniform_samples.load() + bridge->goal_samples.load();
     if (rrt) {
       result.vertices = rrt->vertexCount();
+      result.tree_bytes = result.vertices * bytes_per_vertex;
     } else {
       ob::PlannerData data(si);
       planner->getPlannerData(data);
@@ -339,9 +347,10 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
       result.goal_distance = result.path.empty() ? 0.0 : space.distance(result.path.back().data(), problem.goal.data());
       return;
     }
-    // As planner.cpp's finishUnsolved: approximate only after a timeout and only if the tree got
-    // closer than the start; goal_distance is the tree's best either way (RRT's approximate path
-    // never ends at the start, so the start is compared separately).
+    // As planner.cpp's finishUnsolved: approximate only after a timeout (a bound keeps its status
+    // and the path) and only if the tree got closer than the start; goal_distance is the tree's
+    // best either way (RRT's approximate path never ends at the start, so the start is compared
+    // separately).
     result.status = statusOnStop(stop.reason());
     const double start_distance = space.distance(problem.start.data(), problem.goal.data());
     result.goal_distance = start_distance;
@@ -350,10 +359,8 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
       const double d = path.empty() ? start_distance : space.distance(path.back().data(), problem.goal.data());
       if (d < start_distance) {
         result.goal_distance = d;
-        if (result.status == Status::Timeout) {
-          result.status = Status::Approximate;
-          result.path = std::move(path);
-        }
+        if (result.status == Status::Timeout) result.status = Status::Approximate;
+        if (result.status != Status::Cancelled) result.path = std::move(path);
       }
     }
   } catch (const std::exception& e) {  // ompl::Exception is a std::runtime_error

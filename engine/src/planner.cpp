@@ -18,6 +18,7 @@ const char* toString(Status status) {
     case Status::Cancelled: return "cancelled";
     case Status::InvalidInput: return "invalid-input";
     case Status::VertexLimit: return "vertex-limit";
+    case Status::MemoryLimit: return "memory-limit";
   }
   return "unknown";
 }
@@ -95,16 +96,36 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// One thread per worker slot and a context each: more than this is a mistake, not a machine.
+constexpr int kMaxThreads = 1024;
+
+// Every contract of PlannerSettings; the message names the field (std::invalid_argument).
 void checkSettings(const PlannerSettings& s) {
-  if (!(s.time_limit_s >= 0.0)) throw std::invalid_argument("time limit must be >= 0");
-  if (s.threads < 1) throw std::invalid_argument("threads must be >= 1");
-  if (s.range && (!(*s.range > 0.0) || !std::isfinite(*s.range))) throw std::invalid_argument("range must be > 0");
-  if (s.goal_bias && !(*s.goal_bias >= 0.0 && *s.goal_bias <= 1.0))
-    throw std::invalid_argument("goal bias must be in [0, 1]");
-  if (!(s.motion_resolution_fraction > 0.0) || !std::isfinite(s.motion_resolution_fraction))
-    throw std::invalid_argument("motion resolution must be > 0");
-  if (s.max_vertices < 1) throw std::invalid_argument("max vertices must be >= 1");
-  if (s.iterations_per_quantum < 1) throw std::invalid_argument("iterations per quantum must be >= 1");
+  auto require = [](bool ok, const char* message) {
+    if (!ok) throw std::invalid_argument(message);
+  };
+  auto inUnit = [](double v) { return v >= 0.0 && v <= 1.0; };
+  auto nonNegative = [](double v) { return v >= 0.0 && std::isfinite(v); };
+  require(s.time_limit_s >= 0.0, "time_limit_s must be >= 0");  // +inf: no limit
+  require(s.threads >= 1 && s.threads <= kMaxThreads, "threads must be in [1, 1024]");
+  require(!s.range || (*s.range > 0.0 && std::isfinite(*s.range)), "range must be a finite number > 0");
+  require(!s.goal_bias || inUnit(*s.goal_bias), "goal_bias must be in [0, 1]");
+  require(s.motion_resolution_fraction > 0.0 && s.motion_resolution_fraction <= 1.0,
+          "motion_resolution_fraction must be in (0, 1]");
+  require(s.max_vertices >= 1, "max_vertices must be >= 1");
+  require(!s.max_memory_mb || (*s.max_memory_mb > 0.0 && std::isfinite(*s.max_memory_mb)),
+          "max_memory_mb must be a finite number > 0");
+  require(s.iterations_per_quantum >= 1, "iterations_per_quantum must be >= 1");
+  require(s.quanta_per_round >= 1, "quanta_per_round must be >= 1");
+  require(nonNegative(s.child_goal_threshold), "child_goal_threshold must be a finite number >= 0");
+  require(inUnit(s.path_bias), "path_bias must be in [0, 1]");
+  require(nonNegative(s.path_radius), "path_radius must be a finite number >= 0");
+  require(nonNegative(s.perturbation_radius), "perturbation_radius must be a finite number >= 0");
+  require(s.side_step_branching >= 0 && s.side_step_depth >= 0 && s.side_step_fiber_tries >= 0,
+          "side_step_branching, side_step_depth and side_step_fiber_tries must be >= 0");
+  require(s.max_permutations >= 1, "max_permutations must be >= 1");
+  require(s.planner != PlannerKind::OmplPrrt || !s.max_memory_mb,
+          "max_memory_mb is not supported by ompl-prrt (its tree size is not observable while it runs)");
 }
 
 }  // namespace
@@ -113,22 +134,28 @@ Status statusOnStop(scheduler::StopReason reason) {
   switch (reason) {
     case scheduler::StopReason::Cancelled: return Status::Cancelled;
     case scheduler::StopReason::VertexLimit: return Status::VertexLimit;
+    case scheduler::StopReason::MemoryLimit: return Status::MemoryLimit;
     default: return Status::Timeout;
   }
 }
 
-namespace {
-
-// Fills status and path of an unsolved run: approximate when the tree got closer to the goal.
+// A timeout that got closer to the goal is Approximate; a bound that stopped the solve keeps its
+// status and hands back what the tree has. A cancel returns no path: the caller asked for none.
 void finishUnsolved(const NodePlanner& node, const Problem& problem, scheduler::StopReason reason, Result& result) {
   result.status = statusOnStop(reason);
   result.goal_distance = node.pathGoalDistance();
   const double start_distance = node.setup().goal->distance(problem.start.data());
-  if (result.status == Status::Timeout && result.goal_distance < start_distance) {
-    result.status = Status::Approximate;
-    result.path = node.path();
-  }
+  if (node.vertices() < 2 || !(result.goal_distance < start_distance)) return;
+  if (result.status == Status::Timeout) result.status = Status::Approximate;
+  if (result.status != Status::Cancelled) result.path = node.path();
 }
+
+std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings) {
+  if (!settings.max_memory_mb) return nullptr;
+  return std::make_shared<MemoryBudget>(static_cast<std::size_t>(std::min(*settings.max_memory_mb, 1e12) * (1 << 20)));
+}
+
+namespace {
 
 void runRrt(NodePlanner& node, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result) {
   // The bare extend loop: one thread, one stream, no scheduler.
@@ -228,10 +255,12 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
     setup.range = result.range;
     setup.goal_bias = result.goal_bias;
     setup.max_vertices = settings.max_vertices;
+    setup.budget = makeBudget(settings);
     NodePlanner node(std::move(setup));
     runRrt(node, settings, stop, result);
     result.iterations = node.iterations();
     result.vertices = node.vertices();
+    result.tree_bytes = node.treeBytes();
     if (node.solved()) {
       result.status = Status::Exact;
       result.path = node.path();

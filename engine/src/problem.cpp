@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace fibtree::engine {
 
@@ -34,6 +35,16 @@ void Problem::validate() const {
   if (goal.size() != n) throw std::invalid_argument("problem: goal has the wrong size");
   if (!space.isFinite(start.data())) throw std::invalid_argument("problem: start is not finite");
   if (!space.isFinite(goal.data())) throw std::invalid_argument("problem: goal is not finite");
+  for (const auto* which : {&start, &goal}) {
+    if (space.satisfiesBounds(which->data())) continue;
+    std::string where;  // the first coordinate outside its axis bounds, when one is
+    for (int i = 0; i < space.storageSize() && where.empty(); ++i)
+      if (!((*which)[i] >= space.lowerBound(i) && (*which)[i] <= space.upperBound(i)))
+        where = " (coordinate " + std::to_string(i) + ": " + std::to_string((*which)[i]) + " not in [" +
+                std::to_string(space.lowerBound(i)) + ", " + std::to_string(space.upperBound(i)) + "])";
+    throw std::invalid_argument(std::string("problem: the ") + (which == &start ? "start" : "goal") +
+                                " is outside the space's bounds" + where);
+  }
   if (!(goal_threshold >= 0.0) || !std::isfinite(goal_threshold))
     throw std::invalid_argument("problem: goal threshold must be finite and >= 0");
   for (const RobotInstance& r : robots)

@@ -42,6 +42,9 @@ class NearestIndex {
   VertexId nearest(const double* query, double* distance = nullptr) const;
 
   std::size_t sealedCount() const;
+  /// Estimated bytes the index holds per vertex: its leaf-order copy of the state, id, kd-tree
+  /// permutation and nodes (steady state; a merge briefly holds the merged levels twice).
+  static std::size_t bytesPerVertex(int state_size) { return 8 * static_cast<std::size_t>(state_size) + 16; }
   std::size_t levelCount() const;
 
  private:

@@ -38,7 +38,7 @@ enum class GoalMode {
   BottomUp,  ///< leaf goals lifted upwards: a node's goal is the liftable region of its children's
 };
 
-enum class Status { Exact, Approximate, Timeout, Cancelled, InvalidInput, VertexLimit };
+enum class Status { Exact, Approximate, Timeout, Cancelled, InvalidInput, VertexLimit, MemoryLimit };
 
 struct PlannerSettings {
   PlannerKind planner = PlannerKind::FibrationRrt;
@@ -52,7 +52,10 @@ struct PlannerSettings {
   /// returned path is valid at any finer resolution; off: plain discrete checks.
   bool safety_margin = true;
   double margin_scale = 1.0;  ///< set by solve(): the margin actually used (1 full, 0 none)
-  std::size_t max_vertices = std::size_t{1} << 22;
+  std::size_t max_vertices = std::size_t{1} << 22;  ///< per tree; status VertexLimit when one is full
+  /// Bound on the bytes all trees of the solve hold together (stores and nearest indexes, MiB);
+  /// status MemoryLimit when the next vertex would pass it. Unset: no bound.
+  std::optional<double> max_memory_mb;
   std::uint64_t iterations_per_quantum = 64;  ///< RRT iterations per scheduler quantum
   /// Bit-identical results for a seed at any thread count: rounds of `quanta_per_round` quanta
   /// against frozen trees, merged in a fixed order (costs a barrier per round).
@@ -88,12 +91,15 @@ struct NodeStats {
 struct Result {
   std::string planner;
   Status status = Status::Timeout;
-  std::vector<std::vector<double>> path;  ///< root states (storage layout), start first
+  /// Root states (storage layout), start first. Unsolved (Approximate, VertexLimit, MemoryLimit):
+  /// the path to the vertex nearest the goal, when it is nearer than the start; else empty.
+  std::vector<std::vector<double>> path;
   double time_s = 0.0;
   std::uint64_t iterations = 0;
   std::uint64_t vertices = 0;
   std::uint64_t collision_checks = 0;
   double goal_distance = 0.0;  ///< distance of the path's end to the goal (approximate results)
+  std::uint64_t tree_bytes = 0;  ///< bytes the trees held at the end (the figure max_memory_mb bounds)
   double range = 0.0;
   double goal_bias = 0.0;
   std::vector<NodeStats> nodes;
@@ -103,7 +109,8 @@ struct Result {
 };
 
 const char* toString(Status status);
-/// The status of a solve that ended unsolved for `reason` (cancelled, vertex limit, else timeout).
+/// The status of a solve that ended unsolved for `reason` (cancelled, vertex or memory limit, else
+/// timeout). A timeout whose tree got closer to the goal is reported as Approximate instead.
 Status statusOnStop(scheduler::StopReason reason);
 const char* toString(TreeChoice tree);
 std::optional<TreeChoice> parseTreeChoice(const std::string& name);

@@ -6,7 +6,7 @@
 
 namespace fibtree::scheduler {
 
-enum class StopReason : int { None = 0, Solved, TimeLimit, Cancelled, VertexLimit, Error };
+enum class StopReason : int { None = 0, Solved, TimeLimit, Cancelled, VertexLimit, MemoryLimit, Error };
 
 class StopToken {
  public:
