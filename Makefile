@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 FIBTREE := $(BUILD_DIR)/bin/fibtree
 
-.PHONY: deps configure build demo test test-asan test-tsan clean
+.PHONY: deps configure build demo test test-asan test-tsan fuzz clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -25,7 +25,7 @@ test: build
 # Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
 # (flat planners in 12-24 dimensions, minutes under instrumentation); the concurrency tests under TSan.
 SLOW_TESTS := StructuralFlatSlow|TheMeshMazeSolves
-CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches
+CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit
 
 test-asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=address -DFIBTREE_BUILD_PERF=OFF > /dev/null
@@ -39,5 +39,18 @@ test-tsan: deps
 	@cd build-tsan && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 FIBTREE_SOAK_SOLVES=100 \
 	  ctest --output-on-failure -j$(JOBS) -R '$(CONCURRENCY_TESTS)'
 
+# libFuzzer on the scenario loader (clang-14, ASan+UBSan) for FUZZ_SECONDS; seeds: the catalogue and
+# the saved regressions; new corpus entries go to build-fuzz/corpus, crashes to build-fuzz/artifacts.
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS ?= -max_len=4096 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 -print_final_stats=1
+fuzz:
+	@bash scripts/install-deps.sh --fuzz
+	@cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DFIBTREE_FUZZ=ON \
+	  -DFIBTREE_BUILD_TESTS=OFF -DFIBTREE_BUILD_PERF=OFF > /dev/null
+	@cmake --build build-fuzz -j$(JOBS) --target fibtree_fuzz_scenario
+	@mkdir -p build-fuzz/corpus build-fuzz/artifacts
+	build-fuzz/bin/fibtree_fuzz_scenario -max_total_time=$(FUZZ_SECONDS) $(FUZZ_FLAGS) -dict=fuzz/scenario.dict \
+	  -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus scenarios/data tests/data/fuzz-regressions
+
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-tsan demo
+	rm -rf $(BUILD_DIR) build-asan build-tsan build-fuzz demo

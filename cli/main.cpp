@@ -167,8 +167,8 @@ int runList() {
 }
 
 int runCheck(const std::string& scenario, const std::string& result_file, double resolution, const std::string& data_dir) {
-  if (!(resolution > 0) || !std::isfinite(resolution) || resolution > 1)
-    return badInput("--resolution: must be a number in (0, 1]");
+  // Below 1e-6 of an extent one segment could take minutes to check.
+  if (!(resolution >= 1e-6 && resolution <= 1)) return badInput("--resolution: must be a number in [1e-6, 1]");
   const engine::Problem problem = loadScenario(scenario, data_dir);
   std::ifstream in(result_file);
   if (!in) return badInput(result_file + ": (file): cannot open the result file");

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages fibtree builds against, skipping those already present.
-# Uses sudo when not root. Safe to run repeatedly.
+# Uses sudo when not root. Safe to run repeatedly. --fuzz: also clang-14 and libFuzzer (make fuzz).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -9,6 +9,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
 )
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

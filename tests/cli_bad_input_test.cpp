@@ -146,7 +146,7 @@ TEST_F(BadInput, UnknownGoalModeAndSelector) {
 TEST_F(BadInput, CheckResolutionOutsideItsRange) {
   const fs::path result = fs::temp_directory_path() / "fibtree-any-path.json";
   std::ofstream(result) << R"({"path": [[-3, -3, 3, 3]]})";
-  for (const char* r : {"0", "-0.001", "2", "nan"}) {
+  for (const char* r : {"0", "-0.001", "1e-9", "2", "nan"}) {
     SCOPED_TRACE(r);
     expectBadInput("check " + write(kValid) + " " + result.string() + " --resolution " + r, "--resolution");
   }

@@ -136,7 +136,8 @@ TEST_F(Check, RejectsTheApproximatePathOfATimeout) {
   // A timeout's path is honest about what it is: `check` says it does not reach the goal.
   const std::string yaml = file(".yaml", fibtree::testing::kWalledInPair);
   const std::string out = (dir() / "timeout.json").string();
-  const CliRun solved = runCli("solve " + yaml + " --time-limit 0.3 --seed 1 --quiet --output " + out);
+  // 2 s: the budget counts from exec, which a busy machine can stretch to a few hundred ms.
+  const CliRun solved = runCli("solve " + yaml + " --time-limit 2 --seed 1 --quiet --output " + out);
   ASSERT_EQ(solved.exit_code, 1) << solved.output;
   std::ifstream in(out);
   const nlohmann::json j = nlohmann::json::parse(in);

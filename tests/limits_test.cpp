@@ -217,6 +217,7 @@ TEST(Contracts, EveryBrokenSettingIsInvalidInputNamingTheField) {
       {"motion_resolution_fraction", [](auto& s) { s.motion_resolution_fraction = 0; }},
       {"motion_resolution_fraction", [&](auto& s) { s.motion_resolution_fraction = nan; }},
       {"motion_resolution_fraction", [](auto& s) { s.motion_resolution_fraction = 2; }},
+      {"motion_resolution_fraction", [](auto& s) { s.motion_resolution_fraction = 1e-9; }},
       {"max_vertices", [](auto& s) { s.max_vertices = 0; }},
       {"max_memory_mb", [](auto& s) { s.max_memory_mb = 0.0; }},
       {"max_memory_mb", [](auto& s) { s.max_memory_mb = -5.0; }},
@@ -243,6 +244,13 @@ TEST(Contracts, EveryBrokenSettingIsInvalidInputNamingTheField) {
   }
 }
 
+TEST(Contracts, ASpaceRefusesBoundsWhoseExtentOverflows) {
+  // Each bound is finite, their difference is not: the check step (a share of it) would be infinite.
+  const std::vector<double> lower{-1e308, -5}, upper{1e308, 5};
+  EXPECT_THROW(spaces::Space::realVector(lower, upper), spaces::SpaceError);
+  EXPECT_THROW(spaces::Space::se2(lower, upper), spaces::SpaceError);
+}
+
 TEST(Contracts, ABrokenProblemIsInvalidInputNamingWhatIsWrong) {
   const engine::Problem valid = scenarios::loadText(fibtree::testing::kWalledInDisk, "walled-in");
   EXPECT_NO_THROW(valid.validate());
@@ -258,6 +266,11 @@ TEST(Contracts, ABrokenProblemIsInvalidInputNamingWhatIsWrong) {
       {"goal threshold", [&](auto& p) { p.goal_threshold = nan; }},
       {"no world", [](auto& p) { p.world = nullptr; }},
       {"no robots", [](auto& p) { p.robots.clear(); }},
+      {"extent must be finite and > 0", [](auto& p) {  // a degenerate space: extent 0
+         const std::vector<double> zero{0.0, 0.0};
+         p.space = spaces::Space{};
+         p.space.addReal(zero, zero);
+       }},
   };
   for (const auto& [what, breakIt] : cases) {
     engine::Problem p = valid;

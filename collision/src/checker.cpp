@@ -3,6 +3,7 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <sstream>
 
@@ -202,8 +203,11 @@ int MotionValidator::segmentCount(const double* a, const double* b, CollisionCon
   s.displacement.resize(space.groupCount());
   space.groupDisplacement(a, b, s.displacement.data());
   int n = 1;
-  for (std::size_t g = 0; g < group_resolution_.size(); ++g)
-    n = std::max(n, static_cast<int>(std::ceil(s.displacement[g] / group_resolution_[g])));
+  for (std::size_t g = 0; g < group_resolution_.size(); ++g) {
+    // Saturate: a huge or NaN count must not wrap (UB) into a check of the end state alone.
+    const double steps = std::ceil(s.displacement[g] / group_resolution_[g]);
+    n = std::max(n, steps < static_cast<double>(INT_MAX) ? static_cast<int>(steps) : INT_MAX);
+  }
   return n;
 }
 

@@ -110,8 +110,9 @@ void checkSettings(const PlannerSettings& s) {
   require(s.threads >= 1 && s.threads <= kMaxThreads, "threads must be in [1, 1024]");
   require(!s.range || (*s.range > 0.0 && std::isfinite(*s.range)), "range must be a finite number > 0");
   require(!s.goal_bias || inUnit(*s.goal_bias), "goal_bias must be in [0, 1]");
-  require(s.motion_resolution_fraction > 0.0 && s.motion_resolution_fraction <= 1.0,
-          "motion_resolution_fraction must be in (0, 1]");
+  // Below 1e-6 a single motion check could run for minutes, past any time limit.
+  require(s.motion_resolution_fraction >= 1e-6 && s.motion_resolution_fraction <= 1.0,
+          "motion_resolution_fraction must be in [1e-6, 1]");
   require(s.max_vertices >= 1, "max_vertices must be >= 1");
   require(!s.max_memory_mb || (*s.max_memory_mb > 0.0 && std::isfinite(*s.max_memory_mb)),
           "max_memory_mb must be a finite number > 0");

@@ -31,6 +31,11 @@ void Problem::validate() const {
   if (n == 0) throw std::invalid_argument("problem: the root space is empty");
   if (!world) throw std::invalid_argument("problem: no world");
   if (robots.empty()) throw std::invalid_argument("problem: no robots");
+  for (double extent : space.groupExtents())  // each robot's extent sets its motion-check step
+    if (!(extent > 0.0) || !std::isfinite(extent))
+      throw std::invalid_argument("problem: every robot's extent must be finite and > 0 (it sets the check step)");
+  if (!std::isfinite(space.maxExtent()))  // the default range is a share of it
+    throw std::invalid_argument("problem: the space's extent must be finite and > 0");
   if (start.size() != n) throw std::invalid_argument("problem: start has the wrong size");
   if (goal.size() != n) throw std::invalid_argument("problem: goal has the wrong size");
   if (!space.isFinite(start.data())) throw std::invalid_argument("problem: start is not finite");

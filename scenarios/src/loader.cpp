@@ -4,14 +4,13 @@
 
 #include "urdf_import.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <numbers>
 #include <set>
-#include <sstream>
 
 namespace fibtree::scenarios {
 
@@ -197,8 +196,11 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
   const int dims = model->translationDims();
   const auto lower = r.numbers("lower_limits", dims);
   const auto upper = r.numbers("upper_limits", dims);
-  for (int i = 0; i < dims; ++i)
+  for (int i = 0; i < dims; ++i) {
     if (!(lower[i] < upper[i])) r.fail("upper_limits", "each upper limit must exceed its lower limit");
+    // The extent sets the motion-check step (0.1 %): an overflowing one would check end states only.
+    if (!std::isfinite(upper[i] - lower[i])) r.fail("upper_limits", "the limits are too far apart (their difference overflows)");
+  }
   AtomicRobot robot{key, model, model->makeSpace(lower, upper, 0)};
   return robot;
 }
@@ -259,11 +261,14 @@ std::vector<const RobotEntry*> flattenRoot(const Reader& root, const std::map<st
   return flat;
 }
 
-// Atomic robots below an entry, in nesting order.
+// Atomic robots below an entry, in nesting order. A robot may appear once: besides being
+// meaningless, repeats let composites that name a member twice per level expand exponentially.
 void flattenEntry(const Reader& root, const std::map<std::string, RobotEntry>& entries, const RobotEntry& e,
                   std::vector<const RobotEntry*>& out, int depth = 0) {
   if (depth > 64) root.fail("robots." + e.key + ".robots", "composite robots form a cycle");
   if (!e.composite) {
+    if (std::find(out.begin(), out.end(), &e) != out.end())
+      root.fail("robots." + e.key, "robot appears twice below one composite robot");
     out.push_back(&e);
     return;
   }
@@ -473,6 +478,11 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
     config_offset += a.space.dof();
     p.robots.push_back(inst);
   }
+  // Each limit's difference may be finite while the extent over several axes is not (its squares
+  // overflow); the extents set the check step, so they must be finite.
+  bool finite_extents = std::isfinite(p.space.maxExtent());
+  for (double e : p.space.groupExtents()) finite_extents = finite_extents && std::isfinite(e);
+  if (!finite_extents) root.fail("robots", "the robots' limits are too far apart: the space's extent overflows");
 
   if (!root.has("problem")) root.fail("problem", "missing required field");
   const Reader problem = root.child("problem");
@@ -513,11 +523,13 @@ Problem loadText(const std::string& yaml, const std::string& source, const LoadO
 }
 
 Problem loadFile(const std::string& path, const LoadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, "(file)", "cannot open the scenario file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return loadText(text.str(), path, options);
+  std::string text;
+  try {
+    text = detail::readTextFile(path);
+  } catch (const detail::ImportError& e) {
+    throw ScenarioError(path, "(file)", std::string("cannot read the scenario file: ") + e.what());
+  }
+  return loadText(text, path, options);
 }
 
 }  // namespace fibtree::scenarios

@@ -7,7 +7,6 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace fibtree::scenarios::detail {
 namespace {
@@ -58,12 +57,25 @@ collision::Shape loadMesh(const std::string& path, const Eigen::Vector3d& scale)
   return collision::Shape::mesh(std::move(vertices), std::move(triangles));
 }
 
+std::string readTextFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ImportError(path + ": file not found");
+  if (!fs::is_regular_file(path, ec)) throw ImportError(path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ImportError(path + ": cannot open the file");
+  // Count while reading: the size on disk may lie (/proc) or change.
+  std::string text;
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes)
+      throw ImportError(path + ": larger than " + std::to_string(kMaxTextFileBytes >> 20) + " MB");
+  }
+  return text;
+}
+
 std::vector<PlacedShape> importUrdfCollision(const std::string& urdf_path) {
-  std::ifstream in(urdf_path);
-  if (!in) throw ImportError(urdf_path + ": URDF file not found");
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(readTextFile(urdf_path));
   if (!model) throw ImportError(urdf_path + ": not a valid URDF");
   const fs::path folder = fs::path(urdf_path).parent_path();
   std::vector<PlacedShape> shapes;

@@ -89,6 +89,8 @@ Space& Space::addReal(std::span<const double> lower, std::span<const double> upp
     if (!std::isfinite(lower[i]) || !std::isfinite(upper[i]))
       throw SpaceError("R^n component: bounds must be finite");
     if (lower[i] > upper[i]) throw SpaceError("R^n component: lower bound above upper bound");
+    // Extents set the check resolution: an infinite one would check a motion at its end only.
+    if (!std::isfinite(upper[i] - lower[i])) throw SpaceError("R^n component: bounds too far apart (extent overflows)");
   }
   const int n = static_cast<int>(lower.size());
   components_.push_back({ComponentKind::Real, storage_, n, n, group});
@@ -127,6 +129,8 @@ Space& Space::addReedsShepp(std::span<const double> lower_xy, std::span<const do
     if (!std::isfinite(lower_xy[i]) || !std::isfinite(upper_xy[i]))
       throw SpaceError("Reeds-Shepp component: bounds must be finite");
     if (lower_xy[i] > upper_xy[i]) throw SpaceError("Reeds-Shepp component: lower bound above upper bound");
+    if (!std::isfinite(upper_xy[i] - lower_xy[i]))
+      throw SpaceError("Reeds-Shepp component: bounds too far apart (extent overflows)");
   }
   if (!(turning_radius > 0.0) || !std::isfinite(turning_radius))
     throw SpaceError("Reeds-Shepp component: turning radius must be positive and finite");
