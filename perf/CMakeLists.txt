@@ -2,3 +2,8 @@
 add_executable(fibtree_micro micro.cpp)
 target_link_libraries(fibtree_micro PRIVATE fibtree::scenarios benchmark::benchmark fibtree_options)
 target_compile_definitions(fibtree_micro PRIVATE FIBTREE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Soak: thousands of short solves in one process, every path re-checked, resident memory tracked.
+# Run: build/bin/fibtree_soak --solves 10000 (ctest runs 300 as SoakProgram.ThreeHundredSolves).
+add_executable(fibtree_soak soak.cpp)
+target_link_libraries(fibtree_soak PRIVATE fibtree::scenarios fibtree_options)

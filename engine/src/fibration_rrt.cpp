@@ -50,7 +50,7 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
   std::vector<std::pair<int, std::uint64_t>> round(static_cast<std::size_t>(quanta_per_round));
   std::vector<ExpandBuffer> buffers(round.size());
   std::vector<std::uint64_t> next_quantum(planners.size(), 0);
-  tbb::task_arena arena(settings.threads);
+  tbb::task_arena& arena = scheduler::arenaFor(settings.threads);
   while (!stop.stopRequested()) {
     std::size_t used = 0;
     for (auto& slot : round) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,13 @@ namespace fibtree::scheduler {
 #if defined(__SANITIZE_THREAD__)
 #define FIBTREE_WORKERS_ARE_THREADS 1
 #endif
+
+tbb::task_arena& arenaFor(int threads) {
+  thread_local std::map<int, std::unique_ptr<tbb::task_arena>> arenas;
+  auto& arena = arenas[threads];
+  if (!arena) arena = std::make_unique<tbb::task_arena>(threads);
+  return *arena;
+}
 
 void runOnWorkers(int threads, const std::function<void(int)>& work) {
   if (threads <= 1) {
@@ -182,8 +190,7 @@ void Scheduler::run(int threads, std::uint64_t seed, StopToken& stop, const Quan
   } else if (threads == 1) {
     body();
   } else {
-    tbb::task_arena own(threads);
-    own.execute(body);
+    arenaFor(threads).execute(body);
   }
   if (error) std::rethrow_exception(error);
 }

@@ -30,6 +30,12 @@ enum class Selector { Exponential, Uniform, LastNode };
 /// hand-off of a task to a worker and would report the task's own captures as races.
 void runOnWorkers(int threads, const std::function<void(int)>& work);
 
+/// An arena of `threads` slots for solves started on the calling thread, created on first use and
+/// kept for the thread's lifetime. Why not one per solve: oneTBB 2021.8 (Debian 12) keeps about
+/// 4 KB of every arena that a worker joined (oneTBB issue 967), so a process running thousands
+/// of solves would grow without bound. Threading: each thread has its own arenas.
+tbb::task_arena& arenaFor(int threads);
+
 struct WorkItem {
   int parent = -1;    ///< index of the parent item, -1 for the root
   int dimension = 1;  ///< n in the importance criterion
@@ -63,7 +69,7 @@ class Scheduler {
 
   /// Runs `threads` workers, each selecting nodes and running quanta, until `stop` trips or
   /// nothing is selectable. Uses `arena` when given (it must allow `threads` concurrency), else
-  /// its own arena. A worker exception trips `stop` with Error and is rethrown here.
+  /// arenaFor(threads). A worker exception trips `stop` with Error and is rethrown here.
   void run(int threads, std::uint64_t seed, StopToken& stop, const Quantum& quantum,
            tbb::task_arena* arena = nullptr);
 
