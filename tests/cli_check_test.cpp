@@ -162,7 +162,7 @@ TEST(CliTimeLimit, CoversLoadingSolvingAndTheResultFiles) {
                               (d / "r.json").string() + " --svg " + (d / "r.svg").string());
     EXPECT_EQ(run.exit_code, 1) << run.output;
     // The process as a whole, exec and exit included; generous for sanitizers and busy machines.
-    EXPECT_LT(run.wall_s, kLimit + 0.5) << run.output;
+    EXPECT_LT(run.wall_s, kLimit + 1.0) << run.output;
     std::printf("[ budget   ] %s: whole call %.3f s for --time-limit %.1f\n", how, run.wall_s, kLimit);
     std::ifstream in(d / "r.json");
     const nlohmann::json j = nlohmann::json::parse(in);
