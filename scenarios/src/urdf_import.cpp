@@ -59,14 +59,9 @@ void checkJointTypes(const std::string& text, const std::string& path) {
 }
 
 urdf::ModelInterfaceSharedPtr readUrdf(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw UrdfError(path + ": URDF file not found");
-  std::ifstream in(path);
-  if (!in) throw UrdfError(path + ": cannot read the URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
-  checkJointTypes(text.str(), path);
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  const std::string text = detail::readTextFile(path);
+  checkJointTypes(text, path);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model || !model->getRoot()) throw UrdfError(path + ": not a valid URDF");
   return model;
 }
@@ -279,6 +274,23 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
 }
 
 namespace detail {
+
+std::string readTextFile(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw ImportError(path + ": file not found");
+  if (!fs::is_regular_file(path, ec)) throw ImportError(path + ": not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ImportError(path + ": cannot open the file");
+  // Count while reading: the size on disk may lie (/proc) or change.
+  std::string text;
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes)
+      throw ImportError(path + ": larger than " + std::to_string(kMaxTextFileBytes >> 20) + " MB");
+  }
+  return text;
+}
 
 std::vector<PlacedShape> importUrdfCollision(const std::string& urdf_path) {
   const urdf::ModelInterfaceSharedPtr model = readUrdf(urdf_path);
