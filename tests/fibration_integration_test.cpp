@@ -95,9 +95,13 @@ TEST(Catalogue, HoldsTheEightStructuralScenariosWithTheirTrees) {
       SCOPED_TRACE(file);
       ASSERT_TRUE(std::filesystem::exists(file));
       const engine::Problem p = scenarios::loadFile(file);
-      if (variant == "-decomposition") EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Parallel);
-      if (variant == "-prioritization") EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
-      if (variant.empty()) EXPECT_EQ(p.tree.size(), 1);
+      if (variant == "-decomposition") {
+        EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Parallel);
+      } else if (variant == "-prioritization") {
+        EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
+      } else {
+        EXPECT_EQ(p.tree.size(), 1);
+      }
     }
 }
 
