@@ -7,7 +7,8 @@
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
+#include <set>
 #include <sstream>
 
 namespace fibtree::scenarios {
@@ -42,19 +43,36 @@ void collectMesh(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
   for (unsigned c = 0; c < node->mNumChildren; ++c) collectMesh(scene, node->mChildren[c], transform, scale, vertices, triangles);
 }
 
+// The value of attribute `name` in an XML start tag ("" when absent).
+std::string attribute(const std::string& tag, const std::string& name) {
+  const auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  for (std::size_t at = tag.find(name); at != std::string::npos; at = tag.find(name, at + 1)) {
+    if (at == 0 || !space(tag[at - 1])) continue;
+    std::size_t i = at + name.size();
+    while (i < tag.size() && space(tag[i])) ++i;
+    if (i >= tag.size() || tag[i] != '=') continue;
+    ++i;
+    while (i < tag.size() && space(tag[i])) ++i;
+    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\'')) continue;
+    const std::size_t close = tag.find(tag[i], i + 1);
+    if (close == std::string::npos) return {};
+    return tag.substr(i + 1, close - i - 1);
+  }
+  return {};
+}
+
 // urdfdom rejects an unknown joint type with a message on the console only; name it here.
 void checkJointTypes(const std::string& text, const std::string& path) {
   static const std::set<std::string> known = {"revolute", "continuous", "prismatic", "fixed", "floating", "planar"};
-  const std::regex tag(R"(<joint\b([^>]*)>)");
-  const std::regex type_attr(R"(\btype\s*=\s*["']([^"']*)["'])");
-  const std::regex name_attr(R"(\bname\s*=\s*["']([^"']*)["'])");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it) {
-    const std::string attrs = (*it)[1];
-    std::smatch type, name;
-    if (!std::regex_search(attrs, type, type_attr)) continue;  // <joint name=".."/> inside <transmission>
-    if (known.count(type[1])) continue;
-    const std::string joint = std::regex_search(attrs, name, name_attr) ? std::string(name[1]) : "?";
-    throw UrdfError(path + ": joint '" + joint + "': unknown joint type '" + std::string(type[1]) + "'");
+  for (std::size_t at = text.find("<joint"); at != std::string::npos; at = text.find("<joint", at + 1)) {
+    const std::size_t after = at + 6;
+    if (after < text.size() && !std::isspace(static_cast<unsigned char>(text[after]))) continue;  // <joint_...>
+    const std::size_t close = text.find('>', after);
+    const std::string tag = text.substr(at, close == std::string::npos ? std::string::npos : close - at);
+    const std::string type = attribute(tag, "type");
+    if (type.empty() || known.count(type)) continue;  // <joint name=".."/> inside <transmission> has none
+    const std::string joint = attribute(tag, "name");
+    throw UrdfError(path + ": joint '" + (joint.empty() ? "?" : joint) + "': unknown joint type '" + type + "'");
   }
 }
 
