@@ -7,6 +7,7 @@ option(FIBTREE_BUILD_PERF "Build the Google Benchmark microbenchmarks" ON)
 option(FIBTREE_NATIVE "Tune for the build machine (-march=native)" OFF)
 set(FIBTREE_SANITIZE "" CACHE STRING "Sanitizers: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
 option(FIBTREE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; instruments everything with ASan+UBSan)" OFF)
+option(FIBTREE_FUZZ_COVERAGE_ONLY "With FIBTREE_FUZZ: coverage instrumentation only, no ASan/UBSan (long runs)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -50,9 +51,14 @@ if(FIBTREE_FUZZ)
     message(FATAL_ERROR "FIBTREE_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
   # Coverage instrumentation for every fibtree library; only the fuzz targets link libFuzzer itself.
-  target_compile_options(fibtree_options INTERFACE -O1 -g -fsanitize=fuzzer-no-link,address,undefined
-                                                   -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_link_options(fibtree_options INTERFACE -fsanitize=address,undefined)
+  if(FIBTREE_FUZZ_COVERAGE_ONLY)
+    # Long runs: crashes, hangs and escaping exceptions only, at several times the inputs/s.
+    target_compile_options(fibtree_options INTERFACE -O1 -g -fsanitize=fuzzer-no-link -fno-omit-frame-pointer)
+  else()
+    target_compile_options(fibtree_options INTERFACE -O1 -g -fsanitize=fuzzer-no-link,address,undefined
+                                                     -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+    target_link_options(fibtree_options INTERFACE -fsanitize=address,undefined)
+  endif()
 endif()
 
 # Where the built-in scenario catalogue lives in the source tree.
