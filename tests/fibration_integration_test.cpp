@@ -59,13 +59,14 @@ std::vector<Case> treeCases() {
 // the scenario files give them. Seeds fixed; the limit is generous (240 s).
 std::vector<Case> urdfCases() {
   using T = engine::TreeChoice;
-  // One thread: bit-identical for a seed (a free-running two-thread solve is not). Forest's
-  // decomposition tree is absent: no seed of 1-6 solved it within 300 s (the paper reports 20 %
-  // success in 1800 s); its prioritization tree stands in.
+  // One thread: bit-identical for a seed (a free-running two-thread solve is not). Forest is the
+  // paper's hard case (20 % success in 1800 s): seeds 1-6 did not solve within 300 s, 7 and 8 did
+  // (50 s, 34 s on a loaded machine); its prioritization tree is checked too.
   return {{"airship-coordination-decomposition", T::Scenario, 2},
           {"mobile-navigation-decomposition", T::Scenario, 3},
           {"drones-in-pipe-decomposition", T::Scenario, 1},
           {"warehouse-decomposition", T::Scenario, 2},
+          {"forest-decomposition", T::Scenario, 8},
           {"forest-prioritization", T::Scenario, 1}};
 }
 
