@@ -283,7 +283,8 @@ TEST_F(BadUrdf, MissingMesh) {
 }
 
 TEST_F(BadUrdf, UnreadableMesh) {
-  writeAux("meshes/garbage.stl", std::string("solid nothing\n\x7f\x01 not a mesh at all\n", 40));
+  const char garbage[] = "solid nothing\n\x7f\x01 not a mesh at all\n";
+  writeAux("meshes/garbage.stl", std::string(garbage, sizeof garbage - 1));
   urdf("mesh_garbage.urdf", R"(<mesh filename="meshes/garbage.stl"/>)");
   expectBadInput("solve " + scenario("mesh_garbage.urdf"), "robots.A.urdf_filename", "garbage.stl");
 }
