@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 FIBTREE := $(BUILD_DIR)/bin/fibtree
 
-.PHONY: deps configure build demo test test-reference test-asan test-tsan fuzz clean
+.PHONY: deps configure build demo test test-reference test-asan test-tsan fuzz fuzz-long clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -60,5 +60,16 @@ fuzz:
 	build-fuzz/bin/fibtree_fuzz_scenario -max_total_time=$(FUZZ_SECONDS) $(FUZZ_FLAGS) -dict=fuzz/scenario.dict \
 	  -artifact_prefix=build-fuzz/artifacts/ build-fuzz/corpus scenarios/data tests/data/fuzz-regressions
 
+# Long fuzzing runs: coverage instrumentation only (no ASan/UBSan), two forked workers.
+fuzz-long:
+	@bash scripts/install-deps.sh --fuzz
+	@cmake -S . -B build-fuzz-fast -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DFIBTREE_FUZZ=ON \
+	  -DFIBTREE_FUZZ_COVERAGE_ONLY=ON -DFIBTREE_BUILD_TESTS=OFF -DFIBTREE_BUILD_PERF=OFF > /dev/null
+	@cmake --build build-fuzz-fast -j$(JOBS) --target fibtree_fuzz_scenario
+	@mkdir -p build-fuzz-fast/corpus build-fuzz-fast/artifacts
+	build-fuzz-fast/bin/fibtree_fuzz_scenario -fork=$(JOBS) -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -timeout=10 \
+	  -dict=fuzz/scenario.dict -artifact_prefix=build-fuzz-fast/artifacts/ build-fuzz-fast/corpus scenarios/data \
+	  tests/data/fuzz-regressions
+
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-tsan build-fuzz demo
+	rm -rf $(BUILD_DIR) build-asan build-tsan build-fuzz build-fuzz-fast demo
