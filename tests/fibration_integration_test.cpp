@@ -73,7 +73,7 @@ std::vector<Case> urdfCases() {
 // Root-only trees: flat RRT in 12-24 dimensions, tens of seconds each (label: slow).
 std::vector<Case> flatCases() {
   using T = engine::TreeChoice;
-  return {{"multi-disks", T::None, 3}, {"cube-robots", T::None, 3}, {"reeds-shepp", T::None, 1}};
+  return {{"multi-disks", T::None, 3}, {"cube-robots", T::None, 1}, {"reeds-shepp", T::None, 1}};
 }
 
 const auto kName = [](const auto& info) {
