@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "fixtures.hpp"
 
 namespace {
 
@@ -18,17 +19,7 @@ using fibtree::testing::CliRun;
 using fibtree::testing::runCli;
 
 // A valid two-disk scenario; tests break one piece of it at a time.
-const char* kValid = R"(name: Probe
-obstacles:
-  Wall: {type: box, position: [0, 0, 0], size: [1, 1, 1]}
-robots:
-  Pair: {name: MultiRobot, robots: [A, B], root: True}
-  A: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
-  B: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
-problem:
-  start: {type: joint, config: [-3, -3, 3, 3]}
-  goal: {type: joint, config: [3, -3, -3, 3]}
-)";
+const std::string kValid = fibtree::testing::kTwoDiskProbe;
 
 class BadInput : public ::testing::Test {
  protected:

@@ -20,18 +20,7 @@ namespace fs = std::filesystem;
 using fibtree::testing::CliRun;
 using fibtree::testing::runCli;
 
-// Two disks (radius 0.5) swap columns around a unit box at the origin; bounds [-5, 5]^2.
-const char* kScenario = R"(name: CheckProbe
-obstacles:
-  Wall: {type: box, position: [0, 0, 0], size: [1, 1, 1]}
-robots:
-  Pair: {name: MultiRobot, robots: [A, B], root: True}
-  A: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
-  B: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
-problem:
-  start: {type: joint, config: [-3, -3, 3, 3]}
-  goal: {type: joint, config: [3, -3, -3, 3]}
-)";
+const std::string kScenario = fibtree::testing::kTwoDiskProbe;
 
 class Check : public ::testing::Test {
  protected:

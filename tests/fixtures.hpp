@@ -31,4 +31,18 @@ problem:
   goal: {type: joint, config: [3, 0, 3, 3]}
 )";
 
+// Two disks (radius 0.5) swap columns around a unit box at the origin; bounds [-5, 5]^2. The CLI
+// tests break or check one piece of it at a time.
+inline const std::string kTwoDiskProbe = R"(name: Probe
+obstacles:
+  Wall: {type: box, position: [0, 0, 0], size: [1, 1, 1]}
+robots:
+  Pair: {name: MultiRobot, robots: [A, B], root: True}
+  A: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
+  B: {name: DiskRobot, radius: 0.5, lower_limits: [-5, -5], upper_limits: [5, 5]}
+problem:
+  start: {type: joint, config: [-3, -3, 3, 3]}
+  goal: {type: joint, config: [3, -3, -3, 3]}
+)";
+
 }  // namespace fibtree::testing
