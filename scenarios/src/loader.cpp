@@ -346,6 +346,11 @@ void flattenEntry(const Reader& root, const std::map<std::string, RobotEntry>& e
   }
 }
 
+// Two robots a fibration may map onto each other unchanged: same class, same state layout.
+bool sameKind(const AtomicRobot& a, const AtomicRobot& b) {
+  return a.model->typeName() == b.model->typeName() && a.space.storageSize() == b.space.storageSize();
+}
+
 // Projections that drop DoFs of a robot (its rotation, its arm): the child robot stands on the
 // first coordinates of the parent robot, so its space must be the parent's first component(s).
 // The X... variants change the last robot of a composite and keep the others.
@@ -422,7 +427,7 @@ void addDropEdge(const Reader& root, const std::map<std::string, RobotEntry>& en
     const AtomicRobot& c = child_atoms[a]->atomic;
     std::vector<int> axes = over.root_axes;
     if (a + 1 < child_atoms.size()) {
-      if (p.model->typeName() != c.model->typeName() || p.space.storageSize() != c.space.storageSize())
+      if (!sameKind(p, c))
         fail("robot " + child_atoms[a]->key + " must be the same kind of robot as " + parent_atoms[a]->key +
              " (only the last robot drops DoFs)");
     } else {
@@ -532,8 +537,7 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
         auto same_shape = [&](std::size_t m) {
           if (member_atoms[m].size() != child_atoms.size()) return false;
           for (std::size_t a = 0; a < child_atoms.size(); ++a)
-            if (member_atoms[m][a]->atomic.model->typeName() != child_atoms[a]->atomic.model->typeName() ||
-                member_atoms[m][a]->atomic.space.storageSize() != child_atoms[a]->atomic.space.storageSize())
+            if (!sameKind(member_atoms[m][a]->atomic, child_atoms[a]->atomic))
               return false;
           return true;
         };
