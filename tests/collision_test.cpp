@@ -101,4 +101,34 @@ TEST(MotionValidator, CutsSegmentsAtTheResolutionOfEachRobotsExtent) {
   EXPECT_FALSE(motion.checkMotion(e, f, ctx2));
 }
 
+TEST(MotionValidator, AnInterruptEndsALongCheckWithoutPassingIt) {
+  const auto checker = twoDisks(0.5);
+  const collision::MotionValidator motion(checker, 0.001);
+  const double a[] = {-4, -4, 3, 0}, b[] = {-4, 4, 3, 0};  // free, 566 states
+  struct Polls {
+    int count = 0, fire_at = 0;
+  };
+  const auto poll = [](const void* arg) {
+    auto* p = const_cast<Polls*>(static_cast<const Polls*>(arg));
+    return ++p->count >= p->fire_at;
+  };
+  for (int fire_at : {1, 3}) {
+    Polls polls{0, fire_at};
+    collision::CollisionContext ctx;
+    ctx.interrupt = {poll, &polls};
+    EXPECT_FALSE(motion.checkMotion(a, b, ctx)) << "an interrupted check must not report the segment free";
+    EXPECT_EQ(polls.count, fire_at);
+    EXPECT_EQ(ctx.state_checks, static_cast<std::uint64_t>(fire_at * collision::Interrupt::kInterruptStride))
+        << "the end state plus the interior states checked before the poll that fired";
+    polls = {0, fire_at};
+    collision::CollisionContext walk;
+    walk.interrupt = {poll, &polls};
+    const double f = motion.validFraction(a, b, walk);
+    EXPECT_NEAR(f, (fire_at * collision::Interrupt::kInterruptStride - 1.0) / motion.segmentCount(a, b, walk), 1e-12);
+  }
+  // No interrupt set: the same segment passes.
+  collision::CollisionContext plain;
+  EXPECT_TRUE(motion.checkMotion(a, b, plain));
+}
+
 }  // namespace

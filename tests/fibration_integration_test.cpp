@@ -55,13 +55,29 @@ std::vector<Case> treeCases() {
   };
 }
 
+// The five scenarios with URDF robots (primitives covering the original meshes), with the trees
+// the scenario files give them. Seeds fixed; the limit is generous (240 s).
+std::vector<Case> urdfCases() {
+  using T = engine::TreeChoice;
+  // One thread: bit-identical for a seed (a free-running two-thread solve is not). Forest is the
+  // paper's hard case (20 % success in 1800 s): with adaptive quanta, seeds 4-11 at 90 s solved
+  // 5, 7 and 10 (81 s, 25 s, 33 s); its prioritization tree is checked too. Seeds were re-picked
+  // when the quantum sizing changed (see flatCases).
+  return {{"airship-coordination-decomposition", T::Scenario, 2},
+          {"mobile-navigation-decomposition", T::Scenario, 3},
+          {"drones-in-pipe-decomposition", T::Scenario, 2},
+          {"warehouse-decomposition", T::Scenario, 2},
+          {"forest-decomposition", T::Scenario, 7},
+          {"forest-prioritization", T::Scenario, 1}};
+}
+
 // Root-only trees: flat RRT in 12-24 dimensions, seconds to tens of seconds each (label: slow).
 // Flat RRT solves only some seeds in these spaces (heavy tails); the seeds are ones that do. A
 // seed's run also depends on the quantum sizes (each quantum draws its own RNG stream), so a
 // change of the sizing rule can call for new seeds: the one-thread runs stay bit-identical per seed.
 std::vector<Case> flatCases() {
   using T = engine::TreeChoice;
-  return {{"multi-disks", T::None, 1}, {"cube-robots", T::None, 3}, {"reeds-shepp", T::None, 6}};
+  return {{"multi-disks", T::None, 1}, {"cube-robots", T::None, 2}, {"reeds-shepp", T::None, 6}};
 }
 
 const auto kName = [](const auto& info) {
@@ -73,7 +89,26 @@ const auto kName = [](const auto& info) {
 };
 
 INSTANTIATE_TEST_SUITE_P(Structural, FibrationRrtSolves, ::testing::ValuesIn(treeCases()), kName);
+INSTANTIATE_TEST_SUITE_P(StructuralUrdf, FibrationRrtSolves, ::testing::ValuesIn(urdfCases()), kName);
 INSTANTIATE_TEST_SUITE_P(StructuralFlatSlow, FibrationRrtSolves, ::testing::ValuesIn(flatCases()), kName);
+
+TEST(Catalogue, HoldsTheEightStructuralScenariosWithTheirTrees) {
+  for (const std::string name : {"multi-disks", "airship-coordination", "mobile-navigation", "reeds-shepp", "cube-robots",
+                                 "drones-in-pipe", "forest", "warehouse"})
+    for (const std::string variant : {"", "-decomposition", "-prioritization"}) {
+      const std::string file = std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + variant + ".yaml";
+      SCOPED_TRACE(file);
+      ASSERT_TRUE(std::filesystem::exists(file));
+      const engine::Problem p = scenarios::loadFile(file);
+      if (variant == "-decomposition") {
+        EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Parallel);
+      } else if (variant == "-prioritization") {
+        EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
+      } else {
+        EXPECT_EQ(p.tree.size(), 1);
+      }
+    }
+}
 
 TEST(FibrationRrt, ARootOnlyTreeIsPlanNodeAlone) {
   const engine::Problem problem =

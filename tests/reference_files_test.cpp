@@ -30,6 +30,8 @@ std::vector<fs::path> referenceFiles(const std::string& set, const std::string& 
 struct Expect {
   std::string set, prefix;
   int robots, dof;
+  int decomposition_nodes = 0;   ///< 0: the root and one node per robot
+  int prioritization_nodes = 0;  ///< 0: one node per robot
 };
 
 class ReferenceFiles : public ::testing::TestWithParam<Expect> {};
@@ -49,10 +51,10 @@ TEST_P(ReferenceFiles, LoadUnchanged) {
     const std::string name = f.filename().string();
     if (name.find("Decomposition") != std::string::npos && name.find("simplified") == std::string::npos) {
       EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Parallel);
-      EXPECT_EQ(p.tree.size(), e.robots + 1);
+      EXPECT_EQ(p.tree.size(), e.decomposition_nodes ? e.decomposition_nodes : e.robots + 1);
     }
     if (name.find("Prioritization") != std::string::npos) {
-      EXPECT_EQ(p.tree.size(), e.robots);  // a chain down to one robot
+      EXPECT_EQ(p.tree.size(), e.prioritization_nodes ? e.prioritization_nodes : e.robots);  // a chain
       EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
     }
   }
@@ -65,7 +67,14 @@ INSTANTIATE_TEST_SUITE_P(Sets, ReferenceFiles,
                                            Expect{"01_multirobots_easy", "01_MultiDisks_Decomposition.", 8, 16},
                                            Expect{"01_multirobots_easy", "01_MultiDisks_Prioritization", 8, 16},
                                            Expect{"02_multirobots_hard", "01_CubeRobots", 8, 24},
-                                           Expect{"01_multirobots_easy", "04_ReedsSheppSimple", 4, 12}),
+                                           Expect{"01_multirobots_easy", "04_ReedsSheppSimple", 4, 12},
+                                           // Robots from URDF and meshes; their trees also drop DoFs
+                                           // (FRONTEND-NOTES 3.6, 3.7, 3.10-3.12 count the factors).
+                                           Expect{"01_multirobots_easy", "02_DroneCoordination", 8, 32, 17, 16},
+                                           Expect{"01_multirobots_easy", "03_MobileNavigation", 6, 60, 13, 12},
+                                           Expect{"02_multirobots_hard", "02_Drones", 16, 96, 33, 32},
+                                           Expect{"02_multirobots_hard", "03_MobileRobotForest", 4, 40, 9, 8},
+                                           Expect{"02_multirobots_hard", "04_Warehouse", 5, 15}),
                          [](const auto& info) {
                            std::string s = info.param.set + "_" + info.param.prefix;
                            for (char& c : s)
@@ -93,5 +102,47 @@ TEST(ReferenceFiles, TheMeshMazeSolvesWithAPathValidInTheMesh) {
   const auto check = engine::checkPath(p, r.path);
   EXPECT_TRUE(check.valid) << check.reason;
 }
+
+}  // namespace
+
+namespace {
+
+// Every reference scenario of sets 00-02 solves unchanged with its meshes (decomposition and
+// prioritization files; the flat _None files are the flat planners' benchmark). Minutes each with
+// mesh-mesh checks, so the suite carries the slow label and CI skips it; the note records a run.
+class ReferenceMeshSlow : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ReferenceMeshSlow, SolvesWithAPathValidAtThePlannersResolution) {
+  SKIP_WITHOUT_REFERENCE();
+  const fs::path file = kReference / "scenarios" / GetParam();
+  const auto p = scenarios::loadFile(file.string());
+  engine::PlannerSettings settings;
+  settings.seed = 1;
+  settings.time_limit_s = 600;
+  settings.threads = 2;
+  const auto r = engine::solve(p, settings);
+  ASSERT_TRUE(r.solved()) << file << ": " << engine::toString(r.status) << " after " << r.time_s << " s";
+  std::printf("[ solved   ] %s in %.2f s\n", GetParam().c_str(), r.time_s);
+  // Mesh links are not grown by the safety margin, so the guarantee is the planner's resolution.
+  const auto check = engine::checkPath(p, r.path, 0.001);
+  EXPECT_TRUE(check.valid) << check.reason;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sets, ReferenceMeshSlow,
+    ::testing::Values("00_disks/04_DisksInMaze.yaml", "01_multirobots_easy/02_DroneCoordination_Decomposition.yaml",
+                      "01_multirobots_easy/02_DroneCoordination_Prioritization.yaml",
+                      "01_multirobots_easy/03_MobileNavigation_Decomposition.yaml",
+                      "01_multirobots_easy/03_MobileNavigation_Prioritization.yaml",
+                      "02_multirobots_hard/02_Drones_Decomposition.yaml",
+                      "02_multirobots_hard/03_MobileRobotForest_Decomposition.yaml",
+                      "02_multirobots_hard/03_MobileRobotForest_Prioritization.yaml",
+                      "02_multirobots_hard/04_Warehouse_Decomposition.yaml",
+                      "02_multirobots_hard/04_Warehouse_Prioritization.yaml"),
+    [](const auto& info) {
+      std::string s = info.param.substr(info.param.find('/') + 1);
+      s = s.substr(0, s.find('.'));
+      return s;
+    });
 
 }  // namespace

@@ -64,7 +64,7 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
   std::vector<Slot> round(static_cast<std::size_t>(quanta_per_round));
   std::vector<ExpandBuffer> buffers(round.size());
   std::vector<std::uint64_t> next_quantum(planners.size(), 0);
-  tbb::task_arena arena(settings.threads);
+  tbb::task_arena& arena = scheduler::arenaFor(settings.threads);
   while (!stop.stopRequested()) {
     std::size_t used = 0;
     for (auto& slot : round) {
@@ -136,6 +136,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
                      double root_range, double goal_bias, scheduler::StopToken& stop, Result& result) {
   const int n = tree.size();
   std::vector<std::unique_ptr<NodePlanner>> planners(n);
+  const std::shared_ptr<MemoryBudget> budget = makeBudget(settings);
   int max_state = 0;
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
@@ -160,6 +161,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     setup.range = i == 0 ? root_range : 0.2 * node.space.maxExtent();
     setup.goal_bias = goal_bias;
     setup.max_vertices = settings.max_vertices;
+    setup.budget = budget;
     setup.stop_when_solved = i == 0;
     if (!children.empty()) setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
@@ -169,7 +171,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
   scheduler::Scheduler sched(items, settings.selector);
   std::vector<WorkerState> workers(static_cast<std::size_t>(settings.threads));
-  for (auto& w : workers) w.scratch.fit(max_state, max_state);
+  for (auto& w : workers) {
+    w.scratch.fit(max_state, max_state);
+    w.ctx.interrupt = interruptOn(stop);
+  }
   scheduler::QuantumSizer sizer = makeSizer(tree, settings);
   for (int i = 0; i < n; ++i) sched.setQuantumIterations(i, sizer.iterations(i));
   std::unique_ptr<std::atomic<bool>[]> started(new std::atomic<bool>[n]);
@@ -223,6 +228,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i = 0; i < n; ++i) {
     result.iterations += planners[i]->iterations();
     result.vertices += planners[i]->vertices();
+    result.tree_bytes += planners[i]->treeBytes();
     result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
                             planners[i]->iterations(), first_solution_s[i].load()});
   }
@@ -233,14 +239,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     result.goal_distance = 0.0;
     return;
   }
-  const scheduler::StopReason reason = stop.reason();
-  result.status = statusOnStop(reason);
-  result.goal_distance = root.pathGoalDistance();
-  const double start_distance = root.setup().goal->distance(problem.start.data());
-  if (result.status == Status::Timeout && root.vertices() > 1 && result.goal_distance < start_distance) {
-    result.status = Status::Approximate;
-    result.path = root.path();
-  }
+  finishUnsolved(root, problem, stop.reason(), result);
 }
 
 }  // namespace fibtree::engine::detail

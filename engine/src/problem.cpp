@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace fibtree::engine {
 
@@ -30,10 +31,25 @@ void Problem::validate() const {
   if (n == 0) throw std::invalid_argument("problem: the root space is empty");
   if (!world) throw std::invalid_argument("problem: no world");
   if (robots.empty()) throw std::invalid_argument("problem: no robots");
+  for (double extent : space.groupExtents())  // each robot's extent sets its motion-check step
+    if (!(extent > 0.0) || !std::isfinite(extent))
+      throw std::invalid_argument("problem: every robot's extent must be finite and > 0 (it sets the check step)");
+  if (!std::isfinite(space.maxExtent()))  // the default range is a share of it
+    throw std::invalid_argument("problem: the space's extent must be finite and > 0");
   if (start.size() != n) throw std::invalid_argument("problem: start has the wrong size");
   if (goal.size() != n) throw std::invalid_argument("problem: goal has the wrong size");
   if (!space.isFinite(start.data())) throw std::invalid_argument("problem: start is not finite");
   if (!space.isFinite(goal.data())) throw std::invalid_argument("problem: goal is not finite");
+  for (const auto* which : {&start, &goal}) {
+    if (space.satisfiesBounds(which->data())) continue;
+    std::string where;  // the first coordinate outside its axis bounds, when one is
+    for (int i = 0; i < space.storageSize() && where.empty(); ++i)
+      if (!((*which)[i] >= space.lowerBound(i) && (*which)[i] <= space.upperBound(i)))
+        where = " (coordinate " + std::to_string(i) + ": " + std::to_string((*which)[i]) + " not in [" +
+                std::to_string(space.lowerBound(i)) + ", " + std::to_string(space.upperBound(i)) + "])";
+    throw std::invalid_argument(std::string("problem: the ") + (which == &start ? "start" : "goal") +
+                                " is outside the space's bounds" + where);
+  }
   if (!(goal_threshold >= 0.0) || !std::isfinite(goal_threshold))
     throw std::invalid_argument("problem: goal threshold must be finite and >= 0");
   for (const RobotInstance& r : robots)

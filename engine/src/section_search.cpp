@@ -38,7 +38,7 @@ bool SectionSearch::sequential() {
   bool reached = false;
   std::size_t valid = 0;
   VertexId last = planner.addChain(0, chain, ctx, &reached, &valid, stop);
-  if (reached) return true;
+  if (reached || stopped()) return reached;
   // Fiber last: follow the base path with the start's fiber, then move the fiber.
   chain.clear();
   for (std::size_t k = 1; k < base.states.size(); ++k) chain.push_back(lift(base.states[k].data(), start));
@@ -52,7 +52,7 @@ bool SectionSearch::sequential() {
 
 bool SectionSearch::sideStep(VertexId from, const std::vector<std::vector<double>>& base, std::size_t next_base,
                              int depth) {
-  if (depth > settings.side_step_depth || next_base >= base.size()) return false;
+  if (depth > settings.side_step_depth || next_base >= base.size() || stopped()) return false;
   const spaces::Space& space = planner.space();
   const std::vector<double> goal = goalReference();
   const int child = tree.node(node).children[0];
@@ -60,8 +60,7 @@ bool SectionSearch::sideStep(VertexId from, const std::vector<std::vector<double
   tree.project(child, planner.store().state(from), base_here.data());
   std::vector<double> fiber(space.storageSize());
   for (int branch = 0; branch < settings.side_step_branching; ++branch) {
-    for (int attempt = 0; attempt < settings.side_step_fiber_tries; ++attempt) {
-      if (stop && stop->stopRequested()) return false;
+    for (int attempt = 0; attempt < settings.side_step_fiber_tries && !stopped(); ++attempt) {
       // Keep the base where it is and move the fiber to a random value: a side step.
       space.sampleUniform(rng, fiber.data());
       const std::vector<double> step = lift(base_here.data(), fiber);
@@ -136,7 +135,7 @@ bool SectionSearch::parallel() {
   if (reached) return true;
   // One robot after another along its whole path, over bounded unique orders.
   for (const auto& order : permutations(static_cast<int>(k))) {
-    if (stop && stop->stopRequested()) return false;
+    if (stopped()) return false;
     chain.clear();
     std::vector<double> q = start;
     for (int j : order) {

@@ -27,6 +27,16 @@ struct RobotPlacement {
   int state_offset = 0;  ///< storage index of the robot's first coordinate
 };
 
+/// Lets a long motion check end early (a Reeds-Shepp or mesh segment can take milliseconds).
+/// The collision module knows nothing of schedulers: the caller hands in a poll function and its
+/// argument (the engine passes its stop token). Polled every kInterruptStride checked states.
+struct Interrupt {
+  static constexpr int kInterruptStride = 32;
+  bool (*requested)(const void* arg) = nullptr;
+  const void* arg = nullptr;
+  bool operator()() const { return requested != nullptr && requested(arg); }
+};
+
 /// Per-thread scratch and counters. Create one per worker; never share it between threads.
 class CollisionContext {
  public:
@@ -37,6 +47,9 @@ class CollisionContext {
 
   std::uint64_t state_checks = 0;   ///< validity checks performed
   std::uint64_t motion_checks = 0;  ///< segments checked
+  /// When it fires, checkMotion reports the segment invalid and validFraction stops where it got
+  /// to: an interrupted check never passes a state it has not checked.
+  Interrupt interrupt;
 
  private:
   friend class ValidityChecker;
@@ -75,8 +88,10 @@ class ValidityChecker {
 /// `resolution_fraction` x its extent between two checked states has no point that moves more than
 /// that step (times 1 + its radius when it turns), so growing it by half of that at the checked
 /// states covers every state in between. Paths validated with the grown robots are therefore
-/// valid at any finer resolution with the true ones (mesh links are not grown: for them the
-/// guarantee is only as good as the resolution). `scale` in [0, 1] shrinks the margins.
+/// valid at any finer resolution with the true ones (mesh links keep the margin as a clearance,
+/// checked with distance queries). Each link's margin follows its own lever arms
+/// (RobotModel::linkSweep), so an arm's tip is grown more than its base. `scale` in [0, 1]
+/// shrinks the margins.
 std::vector<RobotPlacement> inflateForResolution(const spaces::Space& space, const std::vector<RobotPlacement>& robots,
                                                  double resolution_fraction, double scale = 1.0);
 
@@ -87,7 +102,8 @@ class MotionValidator {
  public:
   MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution_fraction = 0.001);
 
-  /// True when every checked state of the segment a -> b is valid; `a` is assumed valid.
+  /// True when every checked state of the segment a -> b is valid; `a` is assumed valid. False
+  /// as well when ctx.interrupt fires first.
   bool checkMotion(const double* a, const double* b, CollisionContext& ctx) const;
   /// Walks a -> b from `a` in order and returns the largest fraction up to which every checked
   /// state is valid (1 when the whole segment is); `a` is assumed valid.
