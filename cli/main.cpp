@@ -1,6 +1,9 @@
 // fibtree: the command-line front end (solve, list, tree, check, render, bench).
 // Exit codes: 0 solved / valid, 1 not solved / invalid path, 2 bad input.
 #include <CLI/CLI.hpp>
+#include <sched.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -36,12 +39,19 @@ engine::Problem loadScenario(const std::string& name, const std::string& data_di
   return scenarios::loadFile(scenarios::resolve(name), options);
 }
 
+// The cores this process may run on (its affinity mask, as taskset or a container sets it).
+int coresAvailable() {
+  cpu_set_t mask;
+  if (sched_getaffinity(0, sizeof(mask), &mask) == 0) return std::max(1, CPU_COUNT(&mask));
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 struct SolveOptions {
   std::string scenario;
   std::string planner = "fibration-rrt";
   double time_limit_s = 10.0;
   std::uint64_t seed = 0;
-  int threads = 1;
+  int threads = coresAvailable();
   std::string output, svg, data_dir;
   std::optional<double> range, goal_bias;
   std::string tree = "scenario", goal_mode = "top-down", selector = "exponential";
@@ -264,7 +274,7 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--planner", solve.planner, "fibration-rrt | rrt | ompl-rrt | ompl-prrt");
   solve_cmd->add_option("--time-limit", solve.time_limit_s, "Time budget in seconds")->check(numberAtLeast(0, true));
   solve_cmd->add_option("--seed", solve.seed, "Random seed");
-  solve_cmd->add_option("--threads", solve.threads, "Worker threads")->check(numberAtLeast(0, false));
+  solve_cmd->add_option("--threads", solve.threads, "Worker threads (default: all cores)")->check(numberAtLeast(0, false));
   solve_cmd->add_option("--range", solve.range, "Extension range (default 0.2 x the space's extent)")->check(numberAtLeast(0, false));
   solve_cmd->add_option("--goal-bias", solve.goal_bias, "Goal bias")->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--output", solve.output, "Write the result as JSON");

@@ -4,6 +4,8 @@
 
 #include <thread>
 
+#include <tbb/task_arena.h>
+
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
@@ -100,6 +102,32 @@ TEST(Parallel, CancelStopsATwoThreadSolveQuickly) {
   // Generous (stop is polled every iteration; other processes may hold the cores): the exact
   // latency comes from perf/cancel_latency.cpp.
   EXPECT_LT(std::chrono::duration<double>(returned - tripped).count(), 1.0);
+}
+
+TEST(Parallel, RunsInTheCallersArena) {
+  // An embedding program bounds its threads with its own arena; the solve joins it. Even a
+  // one-slot arena completes: the second worker runs once the first one's slot frees up.
+  const engine::Problem problem = load("multi-disks-prioritization");
+  for (int slots : {2, 1}) {
+    for (bool deterministic : {false, true}) {
+      engine::PlannerSettings settings;
+      settings.threads = 2;
+      settings.seed = 5;
+      settings.time_limit_s = 120;
+      settings.use_scenario_overrides = false;
+      settings.deterministic = deterministic;
+      settings.use_caller_arena = true;
+      tbb::task_arena caller(slots);
+      engine::Result r;
+      caller.execute([&] { r = engine::solve(problem, settings); });
+      ASSERT_TRUE(r.solved()) << slots << " slots, deterministic " << deterministic;
+      EXPECT_TRUE(engine::checkPath(problem, r.path).valid) << slots << " slots";
+      if (deterministic) {
+        settings.use_caller_arena = false;
+        EXPECT_EQ(engine::solve(problem, settings).path, r.path) << "the arena must not change a deterministic result";
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -64,7 +64,6 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
   std::vector<Slot> round(static_cast<std::size_t>(quanta_per_round));
   std::vector<ExpandBuffer> buffers(round.size());
   std::vector<std::uint64_t> next_quantum(planners.size(), 0);
-  tbb::task_arena& arena = scheduler::arenaFor(settings.threads);
   while (!stop.stopRequested()) {
     std::size_t used = 0;
     for (auto& slot : round) {
@@ -96,13 +95,17 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
     // Buffers are per quantum and a quantum reads only the frozen trees, so which worker runs it
     // is moot: workers take the next quantum as they finish (quanta differ in size).
     std::atomic<std::size_t> next{0};
-    arena.execute([&] {
+    auto work = [&] {
       scheduler::runOnWorkers(settings.threads, [&](int w) {
         for (std::size_t i = next.fetch_add(1, std::memory_order_relaxed); i < used;
              i = next.fetch_add(1, std::memory_order_relaxed))
           body(i, w);
       });
-    });
+    };
+    if (settings.use_caller_arena || settings.threads == 1)
+      work();
+    else
+      scheduler::arenaFor(settings.threads).execute(work);
     for (std::size_t i = 0; i < used && !planners[0]->solved(); ++i) {
       const Slot& slot = round[i];
       planners[slot.node]->merge(buffers[i], stop);
@@ -222,7 +225,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     }
     sched.setVertexCount(id, planner.vertices());
     noteSolved(id);
-  });
+  }, settings.use_caller_arena ? scheduler::ArenaChoice::Caller : scheduler::ArenaChoice::Own);
 
   for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
   for (int i = 0; i < n; ++i) {

@@ -160,7 +160,7 @@ bool Scheduler::markSolved(int node) {
   return true;
 }
 
-void Scheduler::run(int threads, std::uint64_t seed, StopToken& stop, const Quantum& quantum, tbb::task_arena* arena) {
+void Scheduler::run(int threads, std::uint64_t seed, StopToken& stop, const Quantum& quantum, ArenaChoice where) {
   if (threads < 1) throw std::invalid_argument("scheduler: threads must be >= 1");
   std::exception_ptr error;
   std::mutex error_mutex;  // taken only on the exceptional path
@@ -186,9 +186,7 @@ void Scheduler::run(int threads, std::uint64_t seed, StopToken& stop, const Quan
     }
     runOnWorkers(threads, worker);
   };
-  if (arena) {
-    arena->execute(body);
-  } else if (threads == 1) {
+  if (where == ArenaChoice::Caller || threads == 1) {
     body();
   } else {
     arenaFor(threads).execute(body);

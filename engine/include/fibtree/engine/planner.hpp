@@ -45,6 +45,10 @@ struct PlannerSettings {
   double time_limit_s = 10.0;
   std::uint64_t seed = 0;
   int threads = 1;
+  /// Run the workers as tasks of the TBB arena the caller is in (call solve() inside your own
+  /// task_arena::execute to bound its threads together with your other work) instead of an arena
+  /// of `threads` slots of the solve's own. `threads` workers are still started.
+  bool use_caller_arena = false;
   std::optional<double> range;  ///< default: 0.2 x the space's largest extent (or the scenario's)
   std::optional<double> goal_bias;  ///< default 0.05 (or the scenario's)
   double motion_resolution_fraction = 0.001;  ///< of each robot's largest extent

@@ -37,6 +37,10 @@ void runOnWorkers(int threads, const std::function<void(int)>& work);
 /// of solves would grow without bound. Threading: each thread has its own arenas.
 tbb::task_arena& arenaFor(int threads);
 
+/// Where a solve's workers run: an arena of its own (arenaFor), or the arena the calling thread is
+/// in (an embedding program's task_arena::execute), whose thread limit then applies.
+enum class ArenaChoice { Own, Caller };
+
 struct WorkItem {
   int parent = -1;    ///< index of the parent item, -1 for the root
   int dimension = 1;  ///< n in the importance criterion
@@ -75,10 +79,10 @@ class Scheduler {
   using Quantum = std::function<void(int node, std::uint64_t quantum, int worker)>;
 
   /// Runs `threads` workers, each selecting nodes and running quanta, until `stop` trips or
-  /// nothing is selectable. Uses `arena` when given (it must allow `threads` concurrency), else
-  /// arenaFor(threads). A worker exception trips `stop` with Error and is rethrown here.
+  /// nothing is selectable; in arenaFor(threads), or as tasks of the caller's arena (which runs
+  /// them as its slots free up). A worker exception trips `stop` with Error and is rethrown here.
   void run(int threads, std::uint64_t seed, StopToken& stop, const Quantum& quantum,
-           tbb::task_arena* arena = nullptr);
+           ArenaChoice where = ArenaChoice::Own);
 
   /// Quanta run so far on each node.
   std::uint64_t quantaRun(int node) const { return state_[node].quanta.load(std::memory_order_relaxed); }
