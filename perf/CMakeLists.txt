@@ -10,6 +10,7 @@ target_link_libraries(fibtree_scaling PRIVATE fibtree::scenarios fibtree_options
 # Cancel latency (trip -> solve() return): build/bin/fibtree_cancel_latency reeds-shepp-decomposition
 add_executable(fibtree_cancel_latency cancel_latency.cpp)
 target_link_libraries(fibtree_cancel_latency PRIVATE fibtree::scenarios fibtree_options)
+
 # Soak: thousands of short solves in one process, every path re-checked, resident memory tracked.
 # Run: build/bin/fibtree_soak --solves 10000 (ctest runs 300 as SoakProgram.ThreeHundredSolves).
 add_executable(fibtree_soak soak.cpp)

@@ -3,6 +3,7 @@
 // --time-limit` is a budget for the whole call, loading and result files included.
 #include <gtest/gtest.h>
 
+#include <sched.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -118,6 +119,18 @@ TEST_F(Check, AcceptsPlannerPaths) {
     const CliRun run = runCli("check " + yaml + " " + out);
     EXPECT_EQ(run.exit_code, 0) << run.output;
     EXPECT_NE(run.output.find("valid:"), std::string::npos) << run.output;
+  }
+}
+
+TEST_F(Check, SolveUsesEveryAvailableCoreUnlessToldOtherwise) {
+  cpu_set_t mask;
+  ASSERT_EQ(sched_getaffinity(0, sizeof(mask), &mask), 0);
+  const std::string yaml = scenario(), out = (dir() / "threads.json").string();
+  for (const auto& [how, threads] : {std::pair<std::string, int>{"", CPU_COUNT(&mask)}, {"--threads 1", 1}}) {
+    const CliRun solved = runCli("solve " + yaml + " " + how + " --seed 1 --time-limit 30 --quiet --output " + out);
+    ASSERT_EQ(solved.exit_code, 0) << solved.output;
+    std::ifstream in(out);
+    EXPECT_EQ(nlohmann::json::parse(in).at("threads").get<int>(), threads) << how;
   }
 }
 

@@ -20,6 +20,9 @@ struct Case {
   int threads = 1;
 };
 
+// ctest names carry the case already; gtest would otherwise print its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.scenario << " seed " << c.seed << " threads " << c.threads; }
+
 class FibrationRrtSolves : public ::testing::TestWithParam<Case> {};
 
 TEST_P(FibrationRrtSolves, WithAValidPath) {
