@@ -16,6 +16,7 @@
 
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "perf_options.hpp"
 
 using namespace fibtree;
 using Clock = std::chrono::steady_clock;
@@ -58,27 +59,13 @@ int main(int argc, char** argv) {
   int trips = 50, threads = 2;
   double min_ms = 20, max_ms = 300;
   bool deterministic = false;
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--tree" && has_value) {
-      const auto t = engine::parseTreeChoice(argv[++i]);
-      if (!t) return usage();
-      tree = *t;
-    } else if (a == "--trips" && has_value) {
-      trips = std::atoi(argv[++i]);
-    } else if (a == "--threads" && has_value) {
-      threads = std::atoi(argv[++i]);
-    } else if (a == "--min-ms" && has_value) {
-      min_ms = std::atof(argv[++i]);
-    } else if (a == "--max-ms" && has_value) {
-      max_ms = std::atof(argv[++i]);
-    } else if (a == "--deterministic") {
-      deterministic = true;
-    } else {
-      return usage();
-    }
-  }
+  const perf::Options options{{{"--tree", perf::treeInto(tree)},
+                                {"--trips", perf::intInto(trips)},
+                                {"--threads", perf::intInto(threads)},
+                                {"--min-ms", perf::doubleInto(min_ms)},
+                                {"--max-ms", perf::doubleInto(max_ms)}},
+                               {{"--deterministic", &deterministic}}};
+  if (!perf::parseOptions(argc, argv, 2, options)) return usage();
   if (trips < 1 || threads < 1 || !(min_ms >= 0 && max_ms >= min_ms)) return usage();
   const engine::Problem problem = scenarios::loadFile(scenarios::resolve(scenario));
   const std::string load_before = loadAverage();

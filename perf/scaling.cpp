@@ -14,7 +14,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <map>
 #include <string>
 #include <thread>
@@ -22,6 +21,7 @@
 
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "perf_options.hpp"
 
 using namespace fibtree;
 
@@ -59,30 +59,14 @@ int main(int argc, char** argv) {
   double time_limit_s = 30;
   bool deterministic = false, with_deterministic = false, fixed_quantum = false;
   std::vector<int> threads = {1, 2};
-  for (int i = 2; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (a == "--tree" && has_value) {
-      const auto t = engine::parseTreeChoice(argv[++i]);
-      if (!t) return usage();
-      tree = *t;
-    } else if (a == "--runs" && has_value) {
-      runs = std::atoi(argv[++i]);
-    } else if (a == "--time-limit" && has_value) {
-      time_limit_s = std::atof(argv[++i]);
-    } else if (a == "--threads" && has_value) {
-      threads.clear();
-      for (char* tok = std::strtok(argv[++i], ","); tok; tok = std::strtok(nullptr, ",")) threads.push_back(std::atoi(tok));
-    } else if (a == "--deterministic") {
-      deterministic = true;
-    } else if (a == "--with-deterministic") {
-      with_deterministic = true;
-    } else if (a == "--fixed-quantum") {
-      fixed_quantum = true;
-    } else {
-      return usage();
-    }
-  }
+  const perf::Options options{{{"--tree", perf::treeInto(tree)},
+                                {"--runs", perf::intInto(runs)},
+                                {"--time-limit", perf::doubleInto(time_limit_s)},
+                                {"--threads", perf::intsInto(threads)}},
+                               {{"--deterministic", &deterministic},
+                                {"--with-deterministic", &with_deterministic},
+                                {"--fixed-quantum", &fixed_quantum}}};
+  if (!perf::parseOptions(argc, argv, 2, options)) return usage();
   if (runs < 1 || threads.empty()) return usage();
   for (int t : threads)
     if (t < 1) return usage();
