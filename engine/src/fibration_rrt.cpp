@@ -6,8 +6,6 @@
 #include <numeric>
 #include <set>
 
-#include <tbb/task_arena.h>
-
 #include "fibtree/scheduler/quantum_sizer.hpp"
 #include "node_planner.hpp"
 #include "restriction.hpp"
@@ -37,6 +35,10 @@ std::vector<int> postOrder(const FibrationTree& tree) {
   };
   visit(visit, 0);
   return order;
+}
+
+scheduler::ArenaChoice arenaChoice(const PlannerSettings& settings) {
+  return settings.use_caller_arena ? scheduler::ArenaChoice::Caller : scheduler::ArenaChoice::Own;
 }
 
 // One per worker, on cache lines of its own: the check counters are written on every state check,
@@ -102,10 +104,7 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
           body(i, w);
       });
     };
-    if (settings.use_caller_arena || settings.threads == 1)
-      work();
-    else
-      scheduler::arenaFor(settings.threads).execute(work);
+    scheduler::runInArena(arenaChoice(settings), settings.threads, work);
     for (std::size_t i = 0; i < used && !planners[0]->solved(); ++i) {
       const Slot& slot = round[i];
       planners[slot.node]->merge(buffers[i], stop);
@@ -225,7 +224,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     }
     sched.setVertexCount(id, planner.vertices());
     noteSolved(id);
-  }, settings.use_caller_arena ? scheduler::ArenaChoice::Caller : scheduler::ArenaChoice::Own);
+  }, arenaChoice(settings));
 
   for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
   for (int i = 0; i < n; ++i) {

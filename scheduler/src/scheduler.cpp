@@ -24,6 +24,13 @@ tbb::task_arena& arenaFor(int threads) {
   return *arena;
 }
 
+void runInArena(ArenaChoice where, int threads, const std::function<void()>& body) {
+  if (where == ArenaChoice::Caller || threads <= 1)
+    body();
+  else
+    arenaFor(threads).execute(body);
+}
+
 void runOnWorkers(int threads, const std::function<void(int)>& work) {
   if (threads <= 1) {
     work(0);
@@ -186,11 +193,7 @@ void Scheduler::run(int threads, std::uint64_t seed, StopToken& stop, const Quan
     }
     runOnWorkers(threads, worker);
   };
-  if (where == ArenaChoice::Caller || threads == 1) {
-    body();
-  } else {
-    arenaFor(threads).execute(body);
-  }
+  runInArena(where, threads, body);
   if (error) std::rethrow_exception(error);
 }
 

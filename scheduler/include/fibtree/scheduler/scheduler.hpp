@@ -41,6 +41,10 @@ tbb::task_arena& arenaFor(int threads);
 /// in (an embedding program's task_arena::execute), whose thread limit then applies.
 enum class ArenaChoice { Own, Caller };
 
+/// Runs `body` inside arenaFor(threads), or directly (in the caller's arena) for Caller and for
+/// one thread, which needs no arena.
+void runInArena(ArenaChoice where, int threads, const std::function<void()>& body);
+
 struct WorkItem {
   int parent = -1;    ///< index of the parent item, -1 for the root
   int dimension = 1;  ///< n in the importance criterion
