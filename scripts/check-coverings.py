@@ -321,6 +321,7 @@ def closest_on_triangle(p, a, b, c):
     """Closest point to p on triangle abc (Ericson, Real-Time Collision Detection, 5.1.5)."""
     sub = lambda u, v: (u[0] - v[0], u[1] - v[1], u[2] - v[2])
     dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+    along = lambda u, d, t: (u[0] + t * d[0], u[1] + t * d[1], u[2] + t * d[2])  # u + t d
     ab, ac, ap = sub(b, a), sub(c, a), sub(p, a)
     d1, d2 = dot(ab, ap), dot(ac, ap)
     if d1 <= 0 and d2 <= 0:
@@ -331,23 +332,19 @@ def closest_on_triangle(p, a, b, c):
         return b
     vc = d1 * d4 - d3 * d2
     if vc <= 0 and d1 >= 0 and d3 <= 0:
-        v = d1 / (d1 - d3)
-        return (a[0] + v * ab[0], a[1] + v * ab[1], a[2] + v * ab[2])
+        return along(a, ab, d1 / (d1 - d3))
     cp = sub(p, c)
     d5, d6 = dot(ab, cp), dot(ac, cp)
     if d6 >= 0 and d5 <= d6:
         return c
     vb = d5 * d2 - d1 * d6
     if vb <= 0 and d2 >= 0 and d6 <= 0:
-        w = d2 / (d2 - d6)
-        return (a[0] + w * ac[0], a[1] + w * ac[1], a[2] + w * ac[2])
+        return along(a, ac, d2 / (d2 - d6))
     va = d3 * d6 - d5 * d4
     if va <= 0 and (d4 - d3) >= 0 and (d5 - d6) >= 0:
-        w = (d4 - d3) / ((d4 - d3) + (d5 - d6))
-        return (b[0] + w * (c[0] - b[0]), b[1] + w * (c[1] - b[1]), b[2] + w * (c[2] - b[2]))
+        return along(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)))
     denom = 1.0 / (va + vb + vc)
-    v, w = vb * denom, vc * denom
-    return (a[0] + ab[0] * v + ac[0] * w, a[1] + ab[1] * v + ac[1] * w, a[2] + ab[2] * v + ac[2] * w)
+    return along(along(a, ab, vb * denom), ac, vc * denom)
 
 
 class TriangleIndex:

@@ -46,6 +46,16 @@ scheduler::ArenaChoice arenaChoice(const PlannerSettings& settings) {
 struct alignas(64) WorkerState {
   collision::CollisionContext ctx;
   ExtendScratch scratch;
+
+  /// The work counters now; workSince() turns them into what a quantum did (for the sizer).
+  struct Counters {
+    std::uint64_t state_checks, distance_evaluations;
+  };
+  Counters counters() const { return {ctx.state_checks, scratch.distance_evaluations}; }
+  void workSince(const Counters& before, scheduler::QuantumSizer::Work& done) const {
+    done.state_checks = ctx.state_checks - before.state_checks;
+    done.distance_evaluations = scratch.distance_evaluations - before.distance_evaluations;
+  }
 };
 
 // Deterministic mode: rounds of a fixed number of quanta, chosen by one seeded stream from the
@@ -88,11 +98,10 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
       buffers[i].clear();
       NodePlanner& planner = *planners[slot.node];
       WorkerState& w = workers[static_cast<std::size_t>(worker)];
-      const std::uint64_t checks_before = w.ctx.state_checks, distances_before = w.scratch.distance_evaluations;
+      const WorkerState::Counters before = w.counters();
       if (slot.node != 0 || !planner.solved())
         slot.done.iterations = planner.expandBuffered(slot.iterations, rng, w.ctx, w.scratch, stop, buffers[i]);
-      slot.done.state_checks = w.ctx.state_checks - checks_before;
-      slot.done.distance_evaluations = w.scratch.distance_evaluations - distances_before;
+      w.workSince(before, slot.done);
     };
     // Buffers are per quantum and a quantum reads only the frozen trees, so which worker runs it
     // is moot: workers take the next quantum as they finish (quanta differ in size).
@@ -211,14 +220,13 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
     sectionSearch(id, rng, w.ctx);
     if (id != 0 || !planner.solved()) {
-      const std::uint64_t checks_before = w.ctx.state_checks, distances_before = w.scratch.distance_evaluations;
+      const WorkerState::Counters before = w.counters();
       const auto started_at = Clock::now();
       scheduler::QuantumSizer::Work done;
       done.iterations = planner.expand(sizer.iterations(id), rng, w.ctx, w.scratch, stop);
       done.elapsed_ns = static_cast<std::uint64_t>(
           std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started_at).count());
-      done.state_checks = w.ctx.state_checks - checks_before;
-      done.distance_evaluations = w.scratch.distance_evaluations - distances_before;
+      w.workSince(before, done);
       sizer.record(id, done);
       sched.setQuantumIterations(id, sizer.iterations(id));
     }
