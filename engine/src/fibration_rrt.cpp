@@ -12,9 +12,6 @@
 #include "section_search.hpp"
 
 namespace fibtree::engine::detail {
-namespace {
-
-using Clock = std::chrono::steady_clock;
 
 std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& problem, const FibrationNode& node,
                                                               const PlannerSettings& settings) {
@@ -25,6 +22,10 @@ std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& pro
                                                  settings.margin_scale);
   return std::make_shared<collision::ValidityChecker>(node.space, problem.world, std::move(placements), true);
 }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
 
 // Children before parents, so that samplers and goals can point at their children's planners.
 std::vector<int> postOrder(const FibrationTree& tree) {

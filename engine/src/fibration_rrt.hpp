@@ -5,6 +5,11 @@
 
 namespace fibtree::engine::detail {
 
+/// The checker of one tree node: its robots (grown by the solve's safety margin) against the world
+/// and each other.
+std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& problem, const FibrationNode& node,
+                                                              const PlannerSettings& settings);
+
 /// Plans over `tree` (node 0 = the problem's root space); fills status, path, counts and per-node stats.
 void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const PlannerSettings& settings,
                      double root_range, double goal_bias, scheduler::StopToken& stop, Result& result);

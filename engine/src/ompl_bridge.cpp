@@ -3,7 +3,9 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <deque>
 #include <atomic>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -22,12 +24,20 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/quotientspace/QRRT.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/util/Console.h>
 
+#include "fibration_rrt.hpp"
 #include "fibtree/engine/ompl_bridge.hpp"
 #include "fibtree/spaces/rng.hpp"
+#include "node_planner.hpp"
 
 namespace fibtree::engine {
 namespace {
@@ -47,9 +57,15 @@ double* values(ob::State* s) { return s->as<Values>()->values; }
 // counters a Result reports and the per-thread collision contexts.
 // Threading: every member may be used concurrently; sums are exact once no check is running.
 struct Bridge {
-  explicit Bridge(std::uint64_t s) : seed(s) {}
+  Bridge(std::uint64_t s, const scheduler::StopToken* stop_token) : seed(s), stop(stop_token) {}
 
-  collision::CollisionContext& context() { return contexts.local(); }
+  // A context made for a solve polls its stop token, so that a long motion check ends with it.
+  collision::CollisionContext& context() {
+    bool exists = false;
+    collision::CollisionContext& ctx = contexts.local(exists);
+    if (!exists && stop) ctx.interrupt = interruptOn(*stop);
+    return ctx;
+  }
   std::uint64_t stateChecks() const {
     std::uint64_t n = 0;
     for (const auto& c : contexts) n += c.state_checks;
@@ -57,6 +73,7 @@ struct Bridge {
   }
 
   const std::uint64_t seed;
+  const scheduler::StopToken* const stop;  ///< null: checks are never interrupted
   std::atomic<std::uint64_t> samplers_made{0};
   std::atomic<std::uint64_t> uniform_samples{0};
   std::atomic<std::uint64_t> goal_samples{0};
@@ -224,23 +241,26 @@ class Goal final : public ob::GoalSampleableRegion {
   std::shared_ptr<Bridge> bridge_;
 };
 
-// RRT whose goal-bias coin is seeded from the solve seed (OMPL seeds it from its global
-// generator) and whose tree size is readable while it runs. Threading: as og::RRT.
-class SeededRrt final : public og::RRT {
+// An OMPL tree planner (RRT, EST, LBT-RRT) whose coin flips are seeded from the solve seed (OMPL
+// seeds them from its global generator) and whose tree size is readable while it runs.
+// Threading: as the planner it wraps.
+template <class Planner>
+class Seeded final : public Planner {
  public:
-  SeededRrt(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRT(si) {
-    rng_.setLocalSeed(static_cast<std::uint32_t>(spaces::streamSeed(seed, kPlannerStream)));
+  Seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) : Planner(si) {
+    this->rng_.setLocalSeed(static_cast<std::uint32_t>(spaces::streamSeed(seed, kPlannerStream)));
   }
-  std::size_t vertexCount() const { return nn_ ? nn_->size() : 0; }
+  std::size_t vertexCount() const { return this->nn_ ? this->nn_->size() : 0; }
 };
 
 std::pair<ob::SpaceInformationPtr, std::shared_ptr<Bridge>> build(
-    const Problem& problem, std::shared_ptr<const collision::MotionValidator> motion, std::uint64_t seed) {
+    const spaces::Space& space, std::shared_ptr<const collision::MotionValidator> motion, std::uint64_t seed,
+    const scheduler::StopToken* stop = nullptr) {
   if (!motion) throw std::invalid_argument("ompl bridge: no motion validator");
-  if (motion->checker().space().storageSize() != problem.space.storageSize())
+  if (motion->checker().space().storageSize() != space.storageSize())
     throw std::invalid_argument("ompl bridge: the motion validator checks a different space than the problem's");
-  auto bridge = std::make_shared<Bridge>(seed);
-  auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<FibtreeStateSpace>(problem.space, bridge));
+  auto bridge = std::make_shared<Bridge>(seed, stop);
+  auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<FibtreeStateSpace>(space, bridge));
   si->setStateValidityChecker(std::make_shared<ValidityChecker>(si.get(), motion, bridge));
   si->setMotionValidator(std::make_shared<MotionValidator>(si.get(), motion, bridge));
   // Only OMPL tools that count segments themselves (e.g. PathGeometric::interpolate) read this.
@@ -268,46 +288,183 @@ std::vector<std::vector<double>> toPath(const ob::PathPtr& path, int state_size)
 ob::SpaceInformationPtr makeOmplSpaceInformation(const Problem& problem,
                                                  std::shared_ptr<const collision::MotionValidator> motion,
                                                  std::uint64_t seed) {
-  return build(problem, std::move(motion), seed).first;
+  return build(problem.space, std::move(motion), seed).first;
 }
 
 namespace detail {
 
-void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, double range, double goal_bias,
-                      std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop,
-                      Result& result) {
+bool isOmplPlanner(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::OmplRrt:
+    case PlannerKind::OmplPrrt:
+    case PlannerKind::OmplEst:
+    case PlannerKind::OmplFmt:
+    case PlannerKind::OmplLbtrrt:
+    case PlannerKind::OmplQrrt: return true;
+    default: return false;
+  }
+}
+
+namespace {
+
+constexpr std::uint64_t kLevelStream = 0x6f6d706c4c56ULL;  // "omplLV": one bridge seed per QRRT level
+
+// For messages: the planner as OMPL names it, with the version where it matters.
+const char* omplLabel(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::OmplPrrt: return "OMPL pRRT";
+    case PlannerKind::OmplEst: return "OMPL EST";
+    case PlannerKind::OmplFmt: return "OMPL FMT*";
+    case PlannerKind::OmplLbtrrt: return "OMPL LBT-RRT";
+    case PlannerKind::OmplQrrt: return "OMPL 1.5.2 QRRT (2020)";
+    default: return "OMPL RRT";
+  }
+}
+
+// The chain 1.5.2's QRRT can plan over, leaf first: every level must be the first storage
+// coordinates of its parent, in order (QuotientSpace infers the projection R^n -> R^m as "keep the
+// first m"), and the fiber it samples as independent reals must hold no quaternion.
+std::vector<int> qrrtChain(const FibrationTree& tree) {
+  std::vector<int> chain{0};
+  while (!tree.isLeaf(chain.back())) {
+    const FibrationNode& node = tree.node(chain.back());
+    if (node.children.size() != 1)
+      throw std::invalid_argument("ompl-qrrt: node '" + node.name +
+                                  "' has several children; OMPL 1.5.2's QRRT plans over a chain (a prioritization tree)");
+    const int child = node.children[0];
+    const std::vector<int>& axes = tree.childAxesInParent(child);
+    for (std::size_t i = 0; i < axes.size(); ++i)
+      if (axes[i] != static_cast<int>(i))
+        throw std::invalid_argument("ompl-qrrt: node '" + tree.node(child).name + "' is not the first " +
+                                    std::to_string(axes.size()) + " coordinates of '" + node.name +
+                                    "', the only projection OMPL 1.5.2's QRRT can express between real-vector levels");
+    for (const spaces::Component& c : node.space.components())
+      if (c.kind == spaces::ComponentKind::SO3 && c.offset >= static_cast<int>(axes.size()))
+        throw std::invalid_argument("ompl-qrrt: the fiber of '" + node.name +
+                                    "' holds a 3-D rotation, which OMPL 1.5.2's QRRT would sample as four independent reals");
+    chain.push_back(child);
+  }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+// Serializes building 1.5.2's QRRT: QuotientSpace numbers its levels from a static counter that
+// its constructor resets, so two constructions at once race.
+std::mutex& qrrtConstructionMutex() {
+  static std::mutex m;
+  return m;
+}
+
+ob::State* makeState(const ob::SpaceInformationPtr& si, const std::vector<double>& q) {
+  ob::State* s = si->allocState();
+  std::copy(q.begin(), q.end(), values(s));
+  return s;
+}
+
+}  // namespace
+
+void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, double range, double goal_bias,
+                   std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop,
+                   Result& result) {
   // OMPL logs every solve at INFO level; warnings and errors still get through. Global, so once.
   static std::once_flag quiet;
   std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
 
+  const PlannerKind kind = settings.planner;
+  const std::string label = omplLabel(kind);
   const spaces::Space& space = problem.space;
   const int n = space.storageSize();
   try {
-    auto [si, bridge] = build(problem, std::move(motion), settings.seed);
+    if (settings.max_memory_mb && (kind == PlannerKind::OmplFmt || kind == PlannerKind::OmplQrrt))
+      throw std::invalid_argument(std::string("max_memory_mb is not supported by ") + toString(kind) +
+                                  " (its graph size is not observable while it runs)");
+    auto [si, bridge] = build(space, motion, settings.seed, &stop);
+    std::vector<std::shared_ptr<Bridge>> bridges{bridge};
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::State* start = si->allocState();
-    std::copy(problem.start.begin(), problem.start.end(), values(start));
+    ob::State* start = makeState(si, problem.start);
     pdef->addStartState(start);  // copies
     si->freeState(start);
-    pdef->setGoal(std::make_shared<Goal>(si, problem.goal, problem.goal_threshold, bridge));
 
-    // ompl-prrt: OMPL's pRRT with `threads` std::threads on one shared, mutex-guarded tree, the
-    // reference a user would pick today for a parallel RRT.
-    const bool parallel = settings.planner == PlannerKind::OmplPrrt;
     ob::PlannerPtr planner;
-    const SeededRrt* rrt = nullptr;
-    if (parallel) {
-      auto p = std::make_shared<og::pRRT>(si);
-      p->setRange(range);
-      p->setGoalBias(goal_bias);
-      p->setThreadCount(static_cast<unsigned>(settings.threads));
-      planner = p;
+    std::function<std::size_t()> vertex_count;  // set where the tree size is observable while it runs
+    std::function<bool()> first_solution;       // set where the planner would run on past it
+    std::vector<ob::SpaceInformationPtr> levels;  // ompl-qrrt: leaf first, root last
+    switch (kind) {
+      case PlannerKind::OmplPrrt: {
+        // OMPL's pRRT with `threads` std::threads on one shared, mutex-guarded tree, the reference
+        // a user would pick today for a parallel RRT.
+        auto p = std::make_shared<og::pRRT>(si);
+        p->setRange(range);
+        p->setGoalBias(goal_bias);
+        p->setThreadCount(static_cast<unsigned>(settings.threads));
+        planner = p;
+        break;
+      }
+      case PlannerKind::OmplEst: {
+        auto p = std::make_shared<Seeded<og::EST>>(si, settings.seed);
+        p->setRange(range);
+        p->setGoalBias(goal_bias);
+        vertex_count = [q = p.get()] { return q->vertexCount(); };
+        planner = p;
+        break;
+      }
+      case PlannerKind::OmplFmt: {
+        // Radius mode: the default k = (2 * 1.1)^d (e / d) ln n is stored in an unsigned int and
+        // overflows from d = 32; the radius is computed in double.
+        auto p = std::make_shared<og::FMT>(si);
+        p->setNearestK(false);
+        planner = p;
+        break;
+      }
+      case PlannerKind::OmplLbtrrt: {
+        // 1.5.2's LBT-RRT loops until its termination condition and only then adds its path:
+        // ending the condition at the first finite cost returns the first solution.
+        auto p = std::make_shared<Seeded<og::LBTRRT>>(si, settings.seed);
+        p->setRange(range);
+        p->setGoalBias(goal_bias);
+        vertex_count = [q = p.get()] { return q->vertexCount(); };
+        first_solution = [q = p.get()] { return std::isfinite(std::stod(q->getBestCost())); };
+        planner = p;
+        break;
+      }
+      case PlannerKind::OmplQrrt: {
+        const FibrationTree tree = buildTree(
+            problem, settings.tree == TreeChoice::Scenario && problem.tree.size() <= 1 ? TreeChoice::Prioritization
+                                                                                       : settings.tree);
+        const std::vector<int> chain = qrrtChain(tree);
+        for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+          const FibrationNode& node = tree.node(chain[k]);
+          auto level_motion = std::make_shared<collision::MotionValidator>(nodeChecker(problem, node, settings),
+                                                                           settings.motion_resolution_fraction);
+          auto [level_si, level_bridge] =
+              build(node.space, level_motion, spaces::streamSeed(settings.seed, kLevelStream, k), &stop);
+          levels.push_back(level_si);
+          bridges.push_back(level_bridge);
+        }
+        levels.push_back(si);
+        std::lock_guard lock(qrrtConstructionMutex());
+        auto p = std::make_shared<og::QRRT>(levels);
+        p->setName("ompl-qrrt");
+        planner = p;
+        break;
+      }
+      default: {
+        auto p = std::make_shared<Seeded<og::RRT>>(si, settings.seed);
+        p->setRange(range);
+        p->setGoalBias(goal_bias);
+        vertex_count = [q = p.get()] { return q->vertexCount(); };
+        planner = p;
+        break;
+      }
+    }
+    if (kind == PlannerKind::OmplQrrt) {
+      // QRRT dereferences its goal as a GoalState (nothing else) and projects it down its levels.
+      ob::State* goal = makeState(si, problem.goal);
+      pdef->setGoalState(goal, problem.goal_threshold > 0.0 ? problem.goal_threshold
+                                                            : std::numeric_limits<double>::epsilon());
+      si->freeState(goal);
     } else {
-      auto p = std::make_shared<SeededRrt>(si, settings.seed);
-      p->setRange(range);
-      p->setGoalBias(goal_bias);
-      rrt = p.get();
-      planner = p;
+      pdef->setGoal(std::make_shared<Goal>(si, problem.goal, problem.goal_threshold, bridge));
     }
     planner->setProblemDefinition(pdef);
     planner->setup();
@@ -318,34 +475,51 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
     const double memory_limit = settings.max_memory_mb ? *settings.max_memory_mb * (1 << 20) : HUGE_VAL;
     // A plain callback, polled once per iteration: OMPL's timed conditions start a timer thread.
     const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&] {
-      if (rrt && rrt->vertexCount() >= settings.max_vertices) stop.requestStop(scheduler::StopReason::VertexLimit);
-      if (rrt && static_cast<double>((rrt->vertexCount() + 1) * bytes_per_vertex) > memory_limit)
-        stop.requestStop(scheduler::StopReason::MemoryLimit);
-      return stop.stopRequested();
+      if (vertex_count) {
+        const std::size_t vertices = vertex_count();
+        if (vertices >= settings.max_vertices) stop.requestStop(scheduler::StopReason::VertexLimit);
+        if (static_cast<double>((vertices + 1) * bytes_per_vertex) > memory_limit)
+          stop.requestStop(scheduler::StopReason::MemoryLimit);
+      }
+      return stop.stopRequested() || (first_solution && first_solution());
     }));
 
-    result.iterations = bridge->uniform_samples.load() + bridge->goal_samples.load();
-    if (rrt) {
-      result.vertices = rrt->vertexCount();
+    for (const auto& b : bridges) {
+      result.iterations += b->uniform_samples.load() + b->goal_samples.load();
+      result.collision_checks += b->stateChecks();
+    }
+    if (vertex_count) {
+      result.vertices = vertex_count();
       result.tree_bytes = result.vertices * bytes_per_vertex;
     } else {
       ob::PlannerData data(si);
       planner->getPlannerData(data);
       result.vertices = data.numVertices();
     }
-    result.collision_checks = bridge->stateChecks();
 
     if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL ||
         status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE || status == ob::PlannerStatus::CRASH) {
       result.status = Status::InvalidInput;
-      result.message = std::string("OMPL RRT: ") + status.asString();
+      result.message = label + ": " + status.asString();
       return;
     }
     if (pdef->hasExactSolution()) {
-      result.status = Status::Exact;
-      result.path = toPath(pdef->getSolutionPath(), n);
-      result.goal_distance = result.path.empty() ? 0.0 : space.distance(result.path.back().data(), problem.goal.data());
-      return;
+      auto path = toPath(pdef->getSolutionPath(), n);
+      // 1.5.2's QRRT joins the goal to the nearest vertex without checking that last edge.
+      std::size_t bad_segment = path.size();
+      if (kind == PlannerKind::OmplQrrt) {
+        collision::CollisionContext ctx;
+        for (std::size_t i = 0; i + 1 < path.size() && bad_segment == path.size(); ++i)
+          if (!motion->checkMotion(path[i].data(), path[i + 1].data(), ctx)) bad_segment = i;
+      }
+      if (bad_segment == path.size() && !path.empty()) {
+        result.status = Status::Exact;
+        result.goal_distance = space.distance(path.back().data(), problem.goal.data());
+        result.path = std::move(path);
+        return;
+      }
+      result.message = label + " returned a path whose segment " + std::to_string(bad_segment) +
+                       " is in collision (its goal edge is never checked): not counted as a solution";
     }
     // As planner.cpp's finishUnsolved: approximate only after a timeout (a bound keeps its status
     // and the path) and only if the tree got closer than the start; goal_distance is the tree's
@@ -354,7 +528,7 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
     result.status = statusOnStop(stop.reason());
     const double start_distance = space.distance(problem.start.data(), problem.goal.data());
     result.goal_distance = start_distance;
-    if (pdef->hasApproximateSolution()) {
+    if (pdef->hasApproximateSolution() && !pdef->hasExactSolution()) {
       auto path = toPath(pdef->getSolutionPath(), n);
       const double d = path.empty() ? start_distance : space.distance(path.back().data(), problem.goal.data());
       if (d < start_distance) {
@@ -363,10 +537,75 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
         if (result.status != Status::Cancelled) result.path = std::move(path);
       }
     }
+  } catch (const TreeError& e) {
+    result.status = Status::InvalidInput;
+    result.message = label + ": fibration tree: " + e.what();
   } catch (const std::exception& e) {  // ompl::Exception is a std::runtime_error
     result.status = Status::InvalidInput;
-    result.message = std::string("OMPL RRT: ") + e.what();
+    result.message = label + ": " + e.what();
   }
+}
+
+bool Roadmap::connects(std::uint32_t a, std::uint32_t b) const {
+  if (a >= size() || b >= size()) return false;
+  std::vector<char> seen(size(), 0);
+  std::deque<std::uint32_t> open{a};
+  seen[a] = 1;
+  while (!open.empty()) {
+    const std::uint32_t v = open.front();
+    open.pop_front();
+    if (v == b) return true;
+    for (std::uint32_t u : neighbours[v])
+      if (!seen[u]) seen[u] = 1, open.push_back(u);
+  }
+  return false;
+}
+
+namespace {
+
+// PRM that takes its start and goal as its first two milestones and hands its graph out.
+// Threading: one thread (as og::PRM's constructRoadmap).
+class RoadmapPrm final : public og::PRM {
+ public:
+  RoadmapPrm(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::PRM(si) {
+    rng_.setLocalSeed(static_cast<std::uint32_t>(spaces::streamSeed(seed, kPlannerStream)));
+    setMaxNearestNeighbors(10);  // the authors' SingleRobotPRM
+  }
+
+  Roadmap grow(const std::vector<double>& start, const std::vector<double>& goal,
+               const ob::PlannerTerminationCondition& ptc) {
+    setup();
+    for (const auto* q : {&start, &goal}) addMilestone(makeState(si_, *q));  // the graph owns them
+    constructRoadmap(ptc);
+    Roadmap out;
+    out.state_size = static_cast<int>(si_->getStateDimension());
+    const std::size_t n = boost::num_vertices(g_);
+    out.neighbours.resize(n);
+    out.states.resize(n * static_cast<std::size_t>(out.state_size));
+    for (std::size_t v = 0; v < n; ++v) {
+      const double* q = values(stateProperty_[v]);
+      std::copy(q, q + out.state_size, out.states.begin() + static_cast<std::ptrdiff_t>(v * out.state_size));
+      for (auto [it, end] = boost::adjacent_vertices(v, g_); it != end; ++it)
+        out.neighbours[v].push_back(static_cast<std::uint32_t>(*it));
+      out.edges += out.neighbours[v].size();
+    }
+    out.edges /= 2;
+    return out;
+  }
+};
+
+}  // namespace
+
+Roadmap buildPrmRoadmap(const spaces::Space& space, std::shared_ptr<const collision::MotionValidator> motion,
+                        const std::vector<double>& start, const std::vector<double>& goal, std::uint64_t seed,
+                        std::chrono::steady_clock::time_point until, const scheduler::StopToken& stop) {
+  auto [si, bridge] = build(space, std::move(motion), seed, &stop);
+  RoadmapPrm prm(si, seed);
+  Roadmap roadmap = prm.grow(start, goal, ob::PlannerTerminationCondition([&] {
+    return stop.stopRequested() || std::chrono::steady_clock::now() >= until;
+  }));
+  roadmap.collision_checks = bridge->stateChecks();
+  return roadmap;
 }
 
 }  // namespace detail

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "drrt.hpp"
 #include "fibration_rrt.hpp"
 #include "node_planner.hpp"
 #include "ompl_bridge.hpp"
@@ -29,6 +30,11 @@ const char* toString(PlannerKind planner) {
     case PlannerKind::Rrt: return "rrt";
     case PlannerKind::OmplRrt: return "ompl-rrt";
     case PlannerKind::OmplPrrt: return "ompl-prrt";
+    case PlannerKind::OmplEst: return "ompl-est";
+    case PlannerKind::OmplFmt: return "ompl-fmt";
+    case PlannerKind::OmplLbtrrt: return "ompl-lbtrrt";
+    case PlannerKind::OmplQrrt: return "ompl-qrrt";
+    case PlannerKind::Drrt: return "drrt";
   }
   return "unknown";
 }
@@ -84,10 +90,20 @@ FibrationTree buildTree(const Problem& problem, TreeChoice choice) {
   return tree;
 }
 
-std::vector<std::string> plannerNames() { return {"fibration-rrt", "rrt", "ompl-rrt", "ompl-prrt"}; }
+namespace {
+constexpr PlannerKind kAllPlanners[] = {PlannerKind::FibrationRrt, PlannerKind::Rrt,        PlannerKind::OmplRrt,
+                                        PlannerKind::OmplPrrt,     PlannerKind::OmplEst,    PlannerKind::OmplFmt,
+                                        PlannerKind::OmplLbtrrt,   PlannerKind::OmplQrrt,   PlannerKind::Drrt};
+}  // namespace
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (PlannerKind k : kAllPlanners) names.emplace_back(toString(k));
+  return names;
+}
 
 std::optional<PlannerKind> parsePlanner(const std::string& name) {
-  for (PlannerKind k : {PlannerKind::FibrationRrt, PlannerKind::Rrt, PlannerKind::OmplRrt, PlannerKind::OmplPrrt})
+  for (PlannerKind k : kAllPlanners)
     if (name == toString(k)) return k;
   return std::nullopt;
 }
@@ -237,8 +253,10 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
     if (scenario.section_search && !settings.section_search_set) effective.section_search = *scenario.section_search;
   }
   result.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(0.05));
-  if (settings.planner == PlannerKind::OmplRrt || settings.planner == PlannerKind::OmplPrrt) {
-    detail::solveWithOmplRrt(problem, planning, result.range, result.goal_bias, motion, stop, result);
+  if (detail::isOmplPlanner(settings.planner)) {
+    detail::solveWithOmpl(problem, planning, result.range, result.goal_bias, motion, stop, result);
+  } else if (settings.planner == PlannerKind::Drrt) {
+    detail::runDrrt(problem, planning, stop, result);
   } else if (settings.planner == PlannerKind::FibrationRrt) {
     FibrationTree tree;
     try {

@@ -22,6 +22,12 @@ enum class PlannerKind {
   Rrt,           ///< the bare RRT extend loop on the root space
   OmplRrt,       ///< OMPL's RRT on the same space, checker, metric and resolution
   OmplPrrt,      ///< OMPL's pRRT (its own std::threads, `threads` of them) on the same problem
+  // Baselines of the paper's benchmarks 2-4 (OMPL 1.5.2 through the same bridge as ompl-rrt).
+  OmplEst,       ///< OMPL's EST
+  OmplFmt,       ///< OMPL's FMT* in radius mode (its default k overflows from 32 dimensions)
+  OmplLbtrrt,    ///< OMPL's LBT-RRT, ended at its first solution
+  OmplQrrt,      ///< OMPL 1.5.2's QRRT (2020) over the prioritization chain's levels
+  Drrt,          ///< discrete RRT over per-robot PRM roadmaps (decomposition tree's leaves)
 };
 
 /// Which fibration tree Fibration-RRT plans over.
@@ -83,6 +89,9 @@ struct PlannerSettings {
   int max_permutations = 10;           ///< parallel section search: robot orders tried
   /// Set when the caller chose these explicitly: the scenario's planner_settings then yield.
   bool goal_mode_set = false, selector_set = false, section_search_set = false;
+
+  // dRRT (PlannerKind::Drrt): seconds of PRM roadmap construction per robot, inside the time limit.
+  double drrt_roadmap_time_s = 1.0;
 };
 
 struct NodeStats {
@@ -124,7 +133,7 @@ std::optional<scheduler::Selector> parseSelector(const std::string& name);
 /// The tree Fibration-RRT would plan over for this problem and choice (throws TreeError).
 FibrationTree buildTree(const Problem& problem, TreeChoice choice);
 const char* toString(PlannerKind planner);
-/// Parses "fibration-rrt", "rrt", "ompl-rrt"; std::nullopt for anything else.
+/// Parses the names plannerNames() lists ("fibration-rrt", "rrt", "ompl-rrt", ...); std::nullopt else.
 std::optional<PlannerKind> parsePlanner(const std::string& name);
 std::vector<std::string> plannerNames();
 
