@@ -307,6 +307,12 @@ bool isOmplPlanner(PlannerKind kind) {
 
 namespace {
 
+// OMPL logs every solve at INFO level; warnings and errors still get through. Global, so once.
+void quietOmpl() {
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
+}
+
 constexpr std::uint64_t kLevelStream = 0x6f6d706c4c56ULL;  // "omplLV": one bridge seed per QRRT level
 
 // For messages: the planner as OMPL names it, with the version where it matters.
@@ -366,10 +372,7 @@ ob::State* makeState(const ob::SpaceInformationPtr& si, const std::vector<double
 void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, double range, double goal_bias,
                    std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop,
                    Result& result) {
-  // OMPL logs every solve at INFO level; warnings and errors still get through. Global, so once.
-  static std::once_flag quiet;
-  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
-
+  quietOmpl();
   const PlannerKind kind = settings.planner;
   const std::string label = omplLabel(kind);
   const spaces::Space& space = problem.space;
@@ -574,6 +577,15 @@ class RoadmapPrm final : public og::PRM {
 
   Roadmap grow(const std::vector<double>& start, const std::vector<double>& goal,
                const ob::PlannerTerminationCondition& ptc) {
+    // PRM completes its setup only with a problem definition; the milestones are added here, not
+    // by solve(), so that they are vertices 0 and 1.
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
+    ob::State* s = makeState(si_, start);
+    ob::State* g = makeState(si_, goal);
+    pdef->setStartAndGoalStates(s, g, std::numeric_limits<double>::epsilon());
+    si_->freeState(s);
+    si_->freeState(g);
+    setProblemDefinition(pdef);
     setup();
     for (const auto* q : {&start, &goal}) addMilestone(makeState(si_, *q));  // the graph owns them
     constructRoadmap(ptc);
@@ -599,6 +611,7 @@ class RoadmapPrm final : public og::PRM {
 Roadmap buildPrmRoadmap(const spaces::Space& space, std::shared_ptr<const collision::MotionValidator> motion,
                         const std::vector<double>& start, const std::vector<double>& goal, std::uint64_t seed,
                         std::chrono::steady_clock::time_point until, const scheduler::StopToken& stop) {
+  quietOmpl();
   auto [si, bridge] = build(space, std::move(motion), seed, &stop);
   RoadmapPrm prm(si, seed);
   Roadmap roadmap = prm.grow(start, goal, ob::PlannerTerminationCondition([&] {
