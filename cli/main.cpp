@@ -61,6 +61,7 @@ struct SolveOptions {
   std::optional<std::size_t> max_vertices;
   std::optional<double> max_memory_mb;
   bool quiet = false;
+  double drrt_roadmap_time_s = 1.0;
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -117,6 +118,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.goal_bias = o.goal_bias;
   settings.section_search = !o.no_section_search;
   settings.deterministic = o.deterministic;
+  settings.drrt_roadmap_time_s = o.drrt_roadmap_time_s;
   if (o.max_vertices) settings.max_vertices = *o.max_vertices;
   settings.max_memory_mb = o.max_memory_mb;
   settings.section_search_set = o.no_section_search;
@@ -271,7 +273,10 @@ int main(int argc, char** argv) {
   SolveOptions solve;
   auto* solve_cmd = app.add_subcommand("solve", "Solve a scenario and report the result");
   solve_cmd->add_option("scenario", solve.scenario, "Built-in scenario name or YAML file")->required();
-  solve_cmd->add_option("--planner", solve.planner, "fibration-rrt | rrt | ompl-rrt | ompl-prrt");
+  solve_cmd->add_option("--planner", solve.planner,
+                        "fibration-rrt | rrt | ompl-rrt | ompl-prrt | ompl-est | ompl-fmt | ompl-lbtrrt | ompl-qrrt | drrt");
+  solve_cmd->add_option("--drrt-roadmap-time", solve.drrt_roadmap_time_s, "drrt: PRM seconds per robot (default 1)")
+      ->check(numberAtLeast(0, false));
   solve_cmd->add_option("--time-limit", solve.time_limit_s, "Time budget in seconds")->check(numberAtLeast(0, true));
   solve_cmd->add_option("--seed", solve.seed, "Random seed");
   solve_cmd->add_option("--threads", solve.threads, "Worker threads (default: all cores)")->check(numberAtLeast(0, false));
@@ -322,7 +327,14 @@ int main(int argc, char** argv) {
   cli::BenchOptions bench;
   std::string bench_planners, bench_threads;
   auto* bench_cmd = app.add_subcommand("bench", "Benchmark planners on scenarios");
-  bench_cmd->add_option("scenarios", bench.scenarios, "Built-in names or YAML files")->required();
+  std::string bench_shard;
+  bench_cmd->add_option("scenarios", bench.scenarios, "Built-in names or YAML files");
+  bench_cmd->add_option("--campaign", bench.campaigns,
+                        "The authors' benchmark file(s) (their planners, runs and limits; repeatable)");
+  bench_cmd->add_option("--time-scale", bench.time_scale,
+                        "Multiply every time limit (and dRRT roadmap time) by this, e.g. 0.01 for a quick pass")
+      ->check(numberAtLeast(0, false));
+  bench_cmd->add_option("--shard", bench_shard, "Run slice I of N of the run list (I/N, 1 <= I <= N)");
   bench_cmd->add_option("--planners", bench_planners, "Comma-separated planner[:tree] (default fibration-rrt,rrt,ompl-rrt)");
   bench_cmd->add_option("--runs", bench.runs, "Runs per planner and scenario")->check(numberAtLeast(0, false));
   bench_cmd->add_option("--time-limit", bench.time_limit_s, "Time budget per run in seconds")->check(numberAtLeast(0, true));
@@ -330,6 +342,11 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--seed", bench.seed, "Seed of the first run");
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_option("--data-dir", bench.data_dir, "Folder that scenario file names resolve against");
+
+  cli::GraphOptions graph;
+  auto* graph_cmd = app.add_subcommand("graph", "Merge the runs.csv of bench shards into one table and success graphs");
+  graph_cmd->add_option("logs", graph.inputs, "runs.csv files or the folders holding them")->required();
+  graph_cmd->add_option("--out", graph.out_dir, "Output folder (default bench-merged/)");
 
   try {
     app.parse(argc, argv);
@@ -387,7 +404,14 @@ int main(int argc, char** argv) {
           }
         }
       }
+      if (!bench_shard.empty()) {
+        std::string error;
+        if (!cli::parseShard(bench_shard, bench, error)) return badInput(error);
+      }
       return cli::runBench(bench);
+    }
+    if (*graph_cmd) {
+      return cli::runGraph(graph);
     }
   } catch (const scenarios::ScenarioError& e) {
     return badInput(e.what());

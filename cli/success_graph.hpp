@@ -1,7 +1,7 @@
 #pragma once
 // The paper's success graph as a self-contained SVG: success % over log time, one step curve per
-// planner. Implemented in svg.cpp, next to the scene picture whose SVG helpers it shares (and so
-// that the CLI library needs no new source file).
+// planner with its 95 % Wilson band (final interval in the legend). Implemented in svg.cpp, next
+// to the scene picture whose SVG helpers it shares.
 #include <string>
 #include <vector>
 

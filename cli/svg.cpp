@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "stats.hpp"
 #include "success_graph.hpp"
 
 namespace fibtree::cli {
@@ -468,6 +469,16 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
   writeFile(s.str(), path);
 }
 
+namespace {
+// "[49-94 %]": the 95 % Wilson interval of a curve's final rate.
+std::string percentInterval(const SuccessCurve& c) {
+  const RateInterval ci = wilsonInterval(static_cast<int>(c.solve_times.size()), c.runs);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "[%.0f-%.0f %%]", 100.0 * ci.low, 100.0 * ci.high);
+  return buf;
+}
+}  // namespace
+
 void writeSuccessGraph(const std::vector<SuccessCurve>& curves, const SuccessGraphOptions& options,
                        const std::string& path) {
   // ---- time range: log scale from a decade at or below the fastest solve to the limit ----
@@ -524,6 +535,23 @@ void writeSuccessGraph(const std::vector<SuccessCurve>& curves, const SuccessGra
     std::size_t below = 0;
     while (below < times.size() && times[below] < tmin) ++below;
     auto pct = [&](std::size_t n) { return 100.0 * static_cast<double>(n) / c.runs; };
+    // The 95 % Wilson band of the rate, stepping with it: upper edge left to right, lower edge back.
+    {
+      auto bound = [&](std::size_t n, bool upper) {
+        const RateInterval ci = wilsonInterval(static_cast<int>(n), c.runs);
+        return 100.0 * (upper ? ci.high : ci.low);
+      };
+      std::vector<std::pair<double, std::size_t>> steps{{tmin, below}};
+      for (std::size_t k = below; k < times.size() && times[k] < tmax; ++k) steps.emplace_back(times[k], k + 1);
+      s << "<path fill=\"" << colour(i) << "\" fill-opacity=\"0.12\" stroke=\"none\" d=\"M" << px(X(tmin)) << " "
+        << px(Y(bound(below, true)));
+      for (std::size_t k = 1; k < steps.size(); ++k)
+        s << " H" << px(X(steps[k].first)) << " V" << px(Y(bound(steps[k].second, true)));
+      s << " H" << px(X(tmax)) << " V" << px(Y(bound(steps.back().second, false)));
+      for (std::size_t k = steps.size() - 1; k >= 1; --k)
+        s << " H" << px(X(steps[k].first)) << " V" << px(Y(bound(steps[k - 1].second, false)));
+      s << " H" << px(X(tmin)) << " Z\"/>\n";
+    }
     s << "<path fill=\"none\" stroke=\"" << colour(i) << "\" stroke-width=\"2.2\" stroke-linejoin=\"miter\" d=\"M"
       << px(X(tmin)) << " " << px(Y(pct(below)));
     for (std::size_t k = below; k < times.size() && times[k] < tmax; ++k)
@@ -565,7 +593,7 @@ void writeSuccessGraph(const std::vector<SuccessCurve>& curves, const SuccessGra
     s << "<line x1=\"" << px(legend_x) << "\" y1=\"" << px(ly - 4) << "\" x2=\"" << px(legend_x + 28) << "\" y2=\""
       << px(ly - 4) << "\" stroke=\"" << colour(i) << "\" stroke-width=\"2.2\"/>\n"
       << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">" << escapeXml(c.label) << ": "
-      << c.solve_times.size() << "/" << c.runs << "</text>\n";
+      << c.solve_times.size() << "/" << c.runs << " " << percentInterval(c) << "</text>\n";
   }
   s << "</g>\n</svg>\n";
   writeFile(s.str(), path);
