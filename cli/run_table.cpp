@@ -209,9 +209,11 @@ std::vector<RunRow> mergeRuns(std::vector<std::vector<RunRow>> parts, const std:
 std::string summaryTable(const std::vector<RunRow>& rows) {
   std::ostringstream s;
   for (const Group& g : grouped(rows)) {
-    s << g.name << "\n";
+    std::size_t most = 0;
+    for (const Block& b : g.planners) most = std::max(most, b.runs.size());
+    s << g.name << " (" << most << " runs per planner, time limit " << seconds(g.max_limit_s) << " s)\n";
     char line[512];
-    std::snprintf(line, sizeof line, "  %-40s %8s %16s %9s %9s %9s  %s\n", "planner", "solved", "95% CI (Wilson)",
+    std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s  %s\n", "planner", "solved", "95% CI (Wilson)",
                   "median s", "q1 s", "q3 s", "failures");
     s << line;
     for (const Block& b : g.planners) {
@@ -231,7 +233,7 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
       char cell[64], interval[64];
       std::snprintf(cell, sizeof cell, "%d/%d", solved, n);
       std::snprintf(interval, sizeof interval, "[%.2f, %.2f]", ci.low, ci.high);
-      std::snprintf(line, sizeof line, "  %-40s %8s %16s %9s %9s %9s  %s\n", b.planner.c_str(), cell, interval,
+      std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s  %s\n", b.planner.c_str(), cell, interval,
                     seconds(quantile(times, 0.5)).c_str(), seconds(quantile(times, 0.25)).c_str(),
                     seconds(quantile(times, 0.75)).c_str(), why.empty() ? "-" : why.c_str());
       s << line;

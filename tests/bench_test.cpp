@@ -9,6 +9,9 @@
 #include <string>
 
 #include "bench.hpp"
+#include "campaign.hpp"
+#include "run_table.hpp"
+#include "stats.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "svg.hpp"
@@ -76,16 +79,17 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
   std::string header, line;
   ASSERT_TRUE(std::getline(in, header));
   EXPECT_EQ(header,
-            "scenario,planner,threads,run,seed,solved,status,time_s,iterations,vertices,collision_checks,path_length,"
-            "iterations_per_s");
-  int rows = 0;
-  while (std::getline(in, line))
-    if (!line.empty()) {
-      ++rows;
-      EXPECT_EQ(line.rfind("disks-in-crossing,", 0), 0u) << line;
-      EXPECT_EQ(count(line, ","), 12u) << line;
-    }
-  EXPECT_EQ(rows, 6);
+            "job,jobs,group,scenario,planner,threads,run,seed,time_limit_s,solved,outcome,status,time_s,iterations,"
+            "vertices,collision_checks,path_states,path_length,goal_distance,range,goal_bias,path_correct,message");
+  const auto rows = cli::readRuns(csv.string());
+  ASSERT_EQ(rows.size(), 6u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].job, i);
+    EXPECT_EQ(rows[i].jobs, 6u);
+    EXPECT_EQ(rows[i].scenario, "disks-in-crossing");
+    EXPECT_EQ(rows[i].solved(), rows[i].status == "exact" && rows[i].path_correct) << rows[i].message;
+  }
+  EXPECT_TRUE(fs::exists(out / "summary.txt"));
 
   const std::string text = readFile(log);
   EXPECT_EQ(text.rfind("OMPL version", 0), 0u);
@@ -97,7 +101,7 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
   EXPECT_NE(text.find("\n1 enum type\nstatus|"), std::string::npos);
 
   EXPECT_TRUE(looksLikeSvg(readFile(svg)));
-  EXPECT_EQ(count(readFile(svg), "<path "), 2u);  // one step curve per planner
+  EXPECT_EQ(count(readFile(svg), "<path "), 4u);  // one step curve and one interval band per planner
 }
 
 TEST_F(BenchTest, NamesPlannersByThreadCountWhenSeveralAreBenchmarked) {
@@ -159,3 +163,244 @@ TEST_F(BenchTest, SceneSvgNamesTheFileItCannotWrite) {
 }
 
 }  // namespace
+
+// ---- honest counting, campaigns, shards ---------------------------------------------------------
+
+TEST(BenchStats, WilsonIntervalMatchesPublishedValues) {
+  // Newcombe (1998), Statistics in Medicine 17:857, Table I, method 3 (score interval).
+  const std::pair<int, int> cases[] = {{81, 263}, {15, 148}, {0, 20}, {1, 29}};
+  const double expected[][2] = {{0.2553, 0.3662}, {0.0624, 0.1605}, {0.0, 0.1611}, {0.0061, 0.1718}};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const cli::RateInterval ci = cli::wilsonInterval(cases[i].first, cases[i].second);
+    EXPECT_NEAR(ci.low, expected[i][0], 5e-5) << cases[i].first << "/" << cases[i].second;
+    EXPECT_NEAR(ci.high, expected[i][1], 5e-5) << cases[i].first << "/" << cases[i].second;
+  }
+  // The paper's 10 runs: 8/10 is [0.49, 0.94]; 10/10 still leaves room below 1.
+  EXPECT_NEAR(cli::wilsonInterval(8, 10).low, 0.4902, 5e-5);
+  EXPECT_NEAR(cli::wilsonInterval(8, 10).high, 0.9433, 5e-5);
+  EXPECT_NEAR(cli::wilsonInterval(10, 10).low, 0.7225, 5e-5);
+  EXPECT_DOUBLE_EQ(cli::wilsonInterval(10, 10).high, 1.0);
+}
+
+TEST(BenchStats, RunRowsSurviveTheirCsvRoundTrip) {
+  cli::RunRow r;
+  r.job = 7;
+  r.jobs = 9;
+  r.group = "A, \"quoted\" group";
+  r.planner = "ompl-qrrt (OMPL 1.5.2 QRRT, 2020)";
+  r.outcome = "solved";
+  r.status = "exact";
+  r.time_s = 0.1 + 0.2;
+  r.path_length = 1.0 / 3.0;
+  r.message = "line one\nline two";
+  std::ostringstream s;
+  cli::writeRun(s, r);
+  std::string line = s.str();
+  line.pop_back();
+  const cli::RunRow back = cli::parseRun(line);
+  EXPECT_EQ(back.group, r.group);
+  EXPECT_EQ(back.message, r.message);
+  EXPECT_EQ(back.time_s, r.time_s);
+  EXPECT_EQ(back.path_length, r.path_length);
+  EXPECT_TRUE(back.solved());
+  EXPECT_THROW(cli::parseRun("1,2,3"), std::invalid_argument);
+}
+
+TEST_F(BenchTest, ACrashingRunIsAFailureAndTheCampaignGoesOn) {
+  cli::BenchOptions o = smallBench(dir_);
+  o.planners = {"ompl-rrt"};
+  o.runs = 3;
+  o.before_run = [](const cli::BenchRun& run) {
+    if (run.run == 1) std::abort();  // in the run's child process
+  };
+  ASSERT_EQ(cli::runBench(o), 0);
+  const auto rows = cli::readRuns((dir_ / "runs.csv").string());
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_TRUE(rows[0].solved()) << rows[0].message;
+  EXPECT_FALSE(rows[1].solved());
+  EXPECT_EQ(rows[1].outcome, "crash");
+  EXPECT_NE(rows[1].message.find("signal"), std::string::npos) << rows[1].message;
+  EXPECT_TRUE(rows[2].solved()) << "the run after the crash still ran: " << rows[2].message;
+  EXPECT_NE(readFile(dir_ / "summary.txt").find("crash 1"), std::string::npos);
+}
+
+TEST_F(BenchTest, AnExceptionInARunIsAFailure) {
+  cli::BenchOptions o = smallBench(dir_);
+  o.planners = {"rrt"};
+  o.runs = 2;
+  o.before_run = [](const cli::BenchRun& run) {
+    if (run.run == 0) throw std::runtime_error("injected");
+  };
+  ASSERT_EQ(cli::runBench(o), 0);
+  const auto rows = cli::readRuns((dir_ / "runs.csv").string());
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].outcome, "exception");
+  EXPECT_EQ(rows[0].message, "injected");
+  EXPECT_TRUE(rows[1].solved());
+}
+
+const fs::path kTinyCampaign = fs::path(FIBTREE_SOURCE_DIR) / "tests/data/campaigns/tiny.yaml";
+
+TEST(BenchCampaign, ReadsTheProjectsTinyCampaign) {
+  const cli::Campaign c = cli::readCampaign(kTinyCampaign.string());
+  EXPECT_EQ(c.name, "Tiny");
+  ASSERT_EQ(c.entries.size(), 2u);
+  EXPECT_EQ(c.entries[0].key, "Scenario1");
+  EXPECT_EQ(c.entries[0].runs, 3);
+  EXPECT_DOUBLE_EQ(c.entries[0].time_limit_s, 20.0);
+  ASSERT_EQ(c.entries[0].planners.size(), 3u);
+  EXPECT_EQ(c.entries[0].planners[0].fibtree, "ompl-rrt");
+  EXPECT_EQ(c.entries[0].planners[1].fibtree, "ompl-est");
+  EXPECT_EQ(c.entries[0].planners[2].fibtree, "fibration-rrt");
+  EXPECT_EQ(c.entries[1].planners[0].fibtree, "drrt:0.3");
+  EXPECT_TRUE(fs::exists(c.entries[0].scenario_file));
+}
+
+TEST(BenchCampaign, MapsEveryPlannerNameOfTheAuthors) {
+  EXPECT_EQ(cli::fibtreePlannerFor("LBTRRT"), "ompl-lbtrrt");
+  EXPECT_EQ(cli::fibtreePlannerFor("FMT"), "ompl-fmt");
+  EXPECT_EQ(cli::fibtreePlannerFor("QRRT"), "ompl-qrrt");
+  EXPECT_EQ(cli::fibtreePlannerFor("FibrationRrt-Decomposition"), "fibration-rrt");
+  EXPECT_EQ(cli::fibtreePlannerFor("FibrationRrt-Prioritization"), "fibration-rrt");
+  EXPECT_EQ(cli::fibtreePlannerFor("DiscreteRRT-50"), "drrt:50");
+  EXPECT_EQ(cli::fibtreePlannerFor("DiscreteRRT"), "drrt:1");
+  EXPECT_THROW(cli::fibtreePlannerFor("DiscreteRRT-x"), std::invalid_argument);
+  EXPECT_THROW(cli::fibtreePlannerFor("PRM"), std::invalid_argument);
+  try {
+    cli::fibtreePlannerFor("RRTtask");
+    ADD_FAILURE() << "RRTtask accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("task-space"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(BenchTest, CampaignBadInputNamesTheFileAndField) {
+  auto write = [&](const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  };
+  const std::string unknown = write("unknown.yaml", "name: X\nscenarios:\n  S1: {name: A, filename: " +
+                                                        (fs::path(FIBTREE_SOURCE_DIR) / "scenarios/data/disks-in-crossing.yaml").string() +
+                                                        ", run_count: 1, timeout: 1, planners: [RRT, Nope]}\n");
+  try {
+    cli::readCampaign(unknown);
+    ADD_FAILURE() << "unknown planner accepted";
+  } catch (const scenarios::ScenarioError& e) {
+    EXPECT_EQ(e.file(), unknown);
+    EXPECT_EQ(e.field(), "scenarios.S1.planners[1]");
+  }
+  const std::string missing =
+      write("missing.yaml", "name: X\nscenarios:\n  S1: {name: A, filename: nowhere/none.yaml, planners: [RRT]}\n");
+  try {
+    cli::readCampaign(missing);
+    ADD_FAILURE() << "missing scenario accepted";
+  } catch (const scenarios::ScenarioError& e) {
+    EXPECT_EQ(e.field(), "scenarios.S1.filename");
+  }
+  cli::BenchOptions o = smallBench(dir_);
+  o.scenarios.clear();
+  o.campaigns = {kTinyCampaign.string()};
+  o.time_scale = 0.0;
+  EXPECT_EQ(cli::runBench(o), 2);
+  cli::BenchOptions shard;
+  std::string error;
+  EXPECT_FALSE(cli::parseShard("3/2", shard, error));
+  EXPECT_FALSE(cli::parseShard("0/0", shard, error));
+  EXPECT_FALSE(cli::parseShard("1/", shard, error));
+  EXPECT_FALSE(cli::parseShard("2/4x", shard, error));
+  EXPECT_TRUE(cli::parseShard("2/4", shard, error));
+  EXPECT_EQ(shard.shard_index, 2);
+  EXPECT_EQ(shard.shard_count, 4);
+}
+
+TEST_F(BenchTest, ADrrtOnATreeThatIsNotADecompositionIsBadInput) {
+  cli::BenchOptions o = smallBench(dir_);
+  o.scenarios = {"multi-disks-prioritization"};  // its own tree is a chain: no roadmaps to combine
+  o.planners = {"ompl-rrt", "drrt"};
+  o.time_limit_s = 1.0;
+  EXPECT_EQ(cli::runBench(o), 2);
+  EXPECT_FALSE(fs::exists(dir_ / "runs.csv")) << "nothing runs before bad input is found";
+}
+
+TEST_F(BenchTest, ShardsPartitionTheRunsAndMergeToTheUnshardedTable) {
+  auto options = [&](const fs::path& out) {
+    cli::BenchOptions o = smallBench(out);
+    o.scenarios.clear();
+    o.campaigns = {kTinyCampaign.string()};
+    o.time_scale = 0.5;
+    return o;
+  };
+  ASSERT_EQ(cli::runBench(options(dir_ / "whole")), 0);
+  const auto whole = cli::readRuns((dir_ / "whole" / "runs.csv").string());
+  ASSERT_EQ(whole.size(), 3u * 3u + 2u);  // 3 planners x 3 runs, then dRRT x 2
+  std::vector<std::string> shards;
+  std::vector<bool> seen(whole.size(), false);
+  for (int i = 1; i <= 3; ++i) {
+    cli::BenchOptions o = options(dir_ / ("shard" + std::to_string(i)));
+    o.shard_index = i;
+    o.shard_count = 3;
+    ASSERT_EQ(cli::runBench(o), 0);
+    shards.push_back(o.out_dir);
+    for (const auto& r : cli::readRuns(o.out_dir + "/runs.csv")) {
+      ASSERT_LT(r.job, whole.size());
+      EXPECT_FALSE(seen[r.job]) << "run " << r.job << " in two shards";
+      seen[r.job] = true;
+      EXPECT_EQ(static_cast<int>(r.job % 3), i - 1);
+      EXPECT_EQ(r.seed, whole[r.job].seed);
+      EXPECT_EQ(r.planner, whole[r.job].planner);
+      EXPECT_EQ(r.run, whole[r.job].run);
+    }
+  }
+  for (std::size_t j = 0; j < seen.size(); ++j) EXPECT_TRUE(seen[j]) << "run " << j << " in no shard";
+
+  cli::GraphOptions g;
+  g.inputs = shards;
+  g.out_dir = (dir_ / "merged").string();
+  ASSERT_EQ(cli::runGraph(g), 0);
+  const auto merged = cli::readRuns((dir_ / "merged" / "runs.csv").string());
+  ASSERT_EQ(merged.size(), whole.size());
+  // These planners solve this scenario in every run well inside the limit, so the counts (and the
+  // table's solved and interval columns) cannot depend on timing.
+  for (std::size_t j = 0; j < whole.size(); ++j) EXPECT_EQ(merged[j].solved(), whole[j].solved()) << "run " << j;
+  // With the times set aside, the merged table is the unsharded one, character for character.
+  auto untimed = [](std::vector<cli::RunRow> rows) {
+    for (auto& r : rows) r.time_s = 0.0;
+    return rows;
+  };
+  EXPECT_EQ(cli::summaryTable(untimed(merged)), cli::summaryTable(untimed(whole)));
+  EXPECT_TRUE(fs::exists(dir_ / "merged" / "Tiny___Crossing-success.svg"));
+
+  // The same shard twice is refused.
+  g.inputs = {shards[0], shards[0]};
+  EXPECT_EQ(cli::runGraph(g), 2);
+}
+
+TEST(BenchCampaign, ReadsEveryBenchmarkFileOfTheAuthors) {
+  // FIBTREE_REFERENCE_DIR in the environment points at the data where ../shared is not beside the sources.
+  const char* env = std::getenv("FIBTREE_REFERENCE_DIR");
+  const fs::path root = fs::path(env ? env : FIBTREE_REFERENCE_DIR) / "benchmarks";
+  if (!fs::exists(root)) GTEST_SKIP() << "the authors' data is not at " << root << " (../shared absent)";
+  int files = 0, entries = 0, task_space = 0;
+  for (const auto& f : fs::recursive_directory_iterator(root)) {
+    if (f.path().extension() != ".yaml") continue;
+    ++files;
+    try {
+      const cli::Campaign c = cli::readCampaign(f.path().string());
+      for (const auto& e : c.entries) {
+        ++entries;
+        EXPECT_TRUE(fs::exists(e.scenario_file)) << f.path() << " " << e.key;
+        EXPECT_EQ(e.runs, 10) << f.path();
+        EXPECT_GE(e.time_limit_s, 180.0) << f.path();
+      }
+    } catch (const scenarios::ScenarioError& e) {
+      // Only the task-space set (03) names a planner fibtree does not have yet.
+      EXPECT_NE(std::string(e.what()).find("RRTtask"), std::string::npos) << e.what();
+      EXPECT_NE(f.path().string().find("/03/"), std::string::npos) << e.what();
+      ++task_space;
+    }
+  }
+  EXPECT_EQ(files, 32);
+  EXPECT_EQ(task_space, 4);
+  EXPECT_EQ(entries, 4 + 8 * 3 + 8 + 8);  // 00: one entry each; 01, 02: three; decomposition, prioritization: one
+}
