@@ -4,7 +4,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 FIBTREE := $(BUILD_DIR)/bin/fibtree
 
-.PHONY: deps configure build demo test test-reference test-asan test-tsan fuzz fuzz-long clean
+.PHONY: deps configure build demo test test-reference test-asan test-tsan test-slurm fuzz fuzz-long clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -27,6 +27,12 @@ test: build
 
 test-reference: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j1 -R '$(REFERENCE_SLOW)'
+
+# A one-node Slurm cluster (Debian's slurm-wlm, loopback, started and stopped by the script, as
+# root) runs tests/data/campaigns/tiny.yaml as a 4-task array; the merge must equal an unsharded run.
+test-slurm: build
+	@bash scripts/install-deps.sh --slurm
+	@bash scripts/slurm/test-slurm.sh $(FIBTREE)
 
 # Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
 # (flat planners in 12-24 dimensions and the URDF scenarios' 30-96-DoF solves, minutes under

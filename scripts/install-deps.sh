@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages fibtree builds against, skipping those already present.
-# Uses sudo when not root. Safe to run repeatedly. --fuzz: also clang-14 and libFuzzer (make fuzz).
+# Uses sudo when not root. Safe to run repeatedly. --fuzz: also clang-14 and libFuzzer (make fuzz);
+# --slurm: also slurm-wlm and GNU parallel (make test-slurm).
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -10,6 +11,8 @@ packages=(
   libboost-program-options-dev
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
+# --slurm: a one-node Slurm cluster for make test-slurm; GNU parallel, the one-host campaign driver.
+if [ "${1:-}" = "--slurm" ]; then packages+=(slurm-wlm parallel); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
