@@ -4,6 +4,7 @@
 // searches, rounds. A solve that ends before its trip is not a sample (counted apart).
 //
 //   build/bin/fibtree_cancel_latency reeds-shepp-decomposition --trips 50 --threads 2
+//   build/bin/fibtree_cancel_latency reeds-shepp --planner ompl-est --threads 1   (any planner)
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -25,7 +26,7 @@ namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: fibtree_cancel_latency SCENARIO [--tree scenario|none|decomposition|prioritization]\n"
+               "usage: fibtree_cancel_latency SCENARIO [--planner NAME] [--tree scenario|none|decomposition|prioritization]\n"
                "                              [--trips N] [--threads N] [--min-ms A] [--max-ms B] [--deterministic]\n");
   return 2;
 }
@@ -59,7 +60,11 @@ int main(int argc, char** argv) {
   int trips = 50, threads = 2;
   double min_ms = 20, max_ms = 300;
   bool deterministic = false;
+  std::string planner_name = "fibration-rrt";
+  double drrt_roadmap_s = 1.0;
   const perf::Options options{{{"--tree", perf::treeInto(tree)},
+                                {"--planner", [&](const char* v) { planner_name = v; return engine::parsePlanner(v).has_value(); }},
+                                {"--drrt-roadmap-time", perf::doubleInto(drrt_roadmap_s)},
                                 {"--trips", perf::intInto(trips)},
                                 {"--threads", perf::intInto(threads)},
                                 {"--min-ms", perf::doubleInto(min_ms)},
@@ -74,6 +79,8 @@ int main(int argc, char** argv) {
   int finished_first = 0, not_cancelled = 0;
   for (int k = 0; latency_ms.size() < static_cast<std::size_t>(trips) && k < 4 * trips; ++k) {
     engine::PlannerSettings settings;
+    settings.planner = *engine::parsePlanner(planner_name);
+    settings.drrt_roadmap_time_s = drrt_roadmap_s;
     settings.tree = tree;
     settings.seed = static_cast<std::uint64_t>(k + 1);
     settings.threads = threads;
@@ -112,8 +119,8 @@ int main(int argc, char** argv) {
     std::printf("%s: every solve ended before its trip (%d)\n", scenario.c_str(), finished_first);
     return 1;
   }
-  std::printf("%s, tree %s, %d threads%s: %zu trips at %g-%g ms (%d solves ended first, %d ended otherwise)\n",
-              scenario.c_str(), engine::toString(tree), threads, deterministic ? ", deterministic" : "",
+  std::printf("%s, %s, tree %s, %d threads%s: %zu trips at %g-%g ms (%d solves ended first, %d ended otherwise)\n",
+              scenario.c_str(), planner_name.c_str(), engine::toString(tree), threads, deterministic ? ", deterministic" : "",
               latency_ms.size(), min_ms, max_ms, finished_first, not_cancelled);
   std::printf("  trip -> return: median %.3f ms, p90 %.3f ms, max %.3f ms (load average %s before, %s after)\n",
               quantile(latency_ms, 0.5), quantile(latency_ms, 0.9), quantile(latency_ms, 1.0), load_before.c_str(),

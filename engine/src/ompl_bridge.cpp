@@ -15,6 +15,8 @@
 #include <vector>
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
@@ -71,6 +73,8 @@ struct Bridge {
     for (const auto& c : contexts) n += c.state_checks;
     return n;
   }
+
+  bool stopped() const { return stop && stop->stopRequested(); }
 
   const std::uint64_t seed;
   const scheduler::StopToken* const stop;  ///< null: checks are never interrupted
@@ -182,13 +186,20 @@ class MotionValidator final : public ob::MotionValidator {
                   std::shared_ptr<Bridge> bridge)
       : ob::MotionValidator(si), motion_(std::move(motion)), bridge_(std::move(bridge)) {}
 
+  // A stopped solve checks nothing more (a motion shorter than the interrupt's stride never polls it).
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    if (bridge_->stopped()) return count(false);
     return count(motion_->checkMotion(values(a), values(b), bridge_->context()));
   }
 
   // Same cut as fibtree's checkMotion, but walked in order from `a` so that the last valid
   // fraction is known (fibtree checks in bisection order, which finds collisions sooner).
   bool checkMotion(const ob::State* a, const ob::State* b, std::pair<ob::State*, double>& last_valid) const override {
+    if (bridge_->stopped()) {
+      last_valid.second = 0.0;
+      if (last_valid.first) si_->copyState(last_valid.first, a);
+      return count(false);
+    }
     collision::CollisionContext& ctx = bridge_->context();
     const spaces::Space& space = motion_->checker().space();
     const int n = std::max(1, motion_->segmentCount(values(a), values(b), ctx));
@@ -251,6 +262,77 @@ class Seeded final : public Planner {
     this->rng_.setLocalSeed(static_cast<std::uint32_t>(spaces::streamSeed(seed, kPlannerStream)));
   }
   std::size_t vertexCount() const { return this->nn_ ? this->nn_->size() : 0; }
+};
+
+// A nearest-neighbour structure whose range and k-nearest queries come back empty once `stop` has
+// tripped: FMT* runs a whole expansion (a radius query per near sample, O(n^2) distances; seconds
+// with Reeds-Shepp metrics) without looking at its termination condition, and this ends it in
+// cheap steps. Nothing found after the stop is reported. Threading: as the wrapped structure.
+template <class T>
+class StoppableNearest final : public ompl::NearestNeighbors<T> {
+ public:
+  StoppableNearest(std::shared_ptr<ompl::NearestNeighbors<T>> inner, const scheduler::StopToken* stop)
+      : inner_(std::move(inner)), stop_(stop) {}
+  void setDistanceFunction(const typename ompl::NearestNeighbors<T>::DistanceFunction& f) override {
+    ompl::NearestNeighbors<T>::setDistanceFunction(f);
+    inner_->setDistanceFunction(f);
+  }
+  bool reportsSortedResults() const override { return inner_->reportsSortedResults(); }
+  void clear() override { inner_->clear(); }
+  void add(const T& data) override { inner_->add(data); }
+  void add(const std::vector<T>& data) override { inner_->add(data); }
+  bool remove(const T& data) override { return inner_->remove(data); }
+  T nearest(const T& data) const override { return inner_->nearest(data); }
+  void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
+    if (stopped()) return nbh.clear();
+    inner_->nearestK(data, k, nbh);
+  }
+  void nearestR(const T& data, double radius, std::vector<T>& nbh) const override {
+    if (stopped()) return nbh.clear();
+    inner_->nearestR(data, radius, nbh);
+  }
+  std::size_t size() const override { return inner_->size(); }
+  void list(std::vector<T>& data) const override { inner_->list(data); }
+
+ private:
+  bool stopped() const { return stop_ && stop_->stopRequested(); }
+  std::shared_ptr<ompl::NearestNeighbors<T>> inner_;
+  const scheduler::StopToken* stop_;
+};
+
+// Path length whose costs are 0 once `stop` has tripped: FMT* prices every cached neighbour of
+// every near sample in an expansion, which it never interrupts. The deadline is read every 64
+// calls per thread (a clock read per call would cost as much as a cheap distance).
+class StoppableLength final : public ob::PathLengthOptimizationObjective {
+ public:
+  StoppableLength(const ob::SpaceInformationPtr& si, const scheduler::StopToken* stop)
+      : ob::PathLengthOptimizationObjective(si), stop_(stop) {}
+  ob::Cost motionCost(const ob::State* a, const ob::State* b) const override {
+    return stopped() ? identityCost() : ob::PathLengthOptimizationObjective::motionCost(a, b);
+  }
+  ob::Cost motionCostHeuristic(const ob::State* a, const ob::State* b) const override {
+    return stopped() ? identityCost() : ob::PathLengthOptimizationObjective::motionCostHeuristic(a, b);
+  }
+
+ private:
+  bool stopped() const {
+    thread_local unsigned calls = 0;
+    if (++calls % 64 == 0) return stop_->stopRequested();
+    return stop_->reason() != scheduler::StopReason::None;
+  }
+  const scheduler::StopToken* stop_;
+};
+
+// FMT* that ends within milliseconds of a stop: its neighbour queries come back empty and its
+// costs are 0 once the stop has tripped. Its neighbours come from a linear scan (exact, as OMPL's
+// default GNAT; at FMT's radii in 4-96 dimensions GNAT scans nearly everything too), which stays
+// consistent whatever the costs after the stop. Threading: as og::FMT.
+class StoppableFmt final : public og::FMT {
+ public:
+  StoppableFmt(const ob::SpaceInformationPtr& si, const scheduler::StopToken* stop) : og::FMT(si) {
+    nn_ = std::make_shared<StoppableNearest<Motion*>>(std::make_shared<ompl::NearestNeighborsLinear<Motion*>>(), stop);
+  }
+  std::size_t vertexCount() const { return nn_ ? nn_->size() : 0; }
 };
 
 std::pair<ob::SpaceInformationPtr, std::shared_ptr<Bridge>> build(
@@ -414,8 +496,9 @@ void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, doub
       case PlannerKind::OmplFmt: {
         // Radius mode: the default k = (2 * 1.1)^d (e / d) ln n is stored in an unsigned int and
         // overflows from d = 32; the radius is computed in double.
-        auto p = std::make_shared<og::FMT>(si);
+        auto p = std::make_shared<StoppableFmt>(si, &stop);
         p->setNearestK(false);
+        vertex_count = [q = p.get()] { return q->vertexCount(); };
         planner = p;
         break;
       }
@@ -469,6 +552,7 @@ void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, doub
     } else {
       pdef->setGoal(std::make_shared<Goal>(si, problem.goal, problem.goal_threshold, bridge));
     }
+    if (kind == PlannerKind::OmplFmt) pdef->setOptimizationObjective(std::make_shared<StoppableLength>(si, &stop));
     planner->setProblemDefinition(pdef);
     planner->setup();
 
