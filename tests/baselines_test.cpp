@@ -185,3 +185,21 @@ TEST(Baselines, DrrtOracleMatchesBruteForceOnHandBuiltRoadmaps) {
   const double target[2] = {1.0, 1.0};
   EXPECT_EQ(fibtree::engine::detail::drrtOracle(space, lone, 0, target), 0u);
 }
+
+TEST(Baselines, QrrtSolvesMultiDisksPrioritization) {
+  const Problem problem = fibtree::scenarios::loadFile(fibtree::scenarios::resolve("multi-disks-prioritization"));
+  const Result r = fibtree::engine::solve(problem, settingsFor(PlannerKind::OmplQrrt, fibtree::testing::testSeed(1), 60.0));
+  ASSERT_EQ(r.status, Status::Exact) << r.message;
+  EXPECT_TRUE(fibtree::engine::checkPath(problem, r.path).valid);
+}
+
+TEST(Baselines, FmtRunsIn32Dimensions) {
+  // The default k of 1.5.2's FMT* overflows an unsigned int from d = 32; radius mode must run.
+  const Problem problem = fibtree::scenarios::loadFile(fibtree::scenarios::resolve("airship-coordination"));
+  ASSERT_EQ(problem.space.dof(), 32);
+  const Result r = fibtree::engine::solve(problem, settingsFor(PlannerKind::OmplFmt, fibtree::testing::testSeed(1), 1.0));
+  EXPECT_NE(r.status, Status::InvalidInput) << r.message;
+  EXPECT_GT(r.vertices, 1u) << "FMT* drew its samples";
+  EXPECT_GT(r.collision_checks, r.vertices) << "and connected some of them";
+  if (r.status == Status::Exact) EXPECT_TRUE(fibtree::engine::checkPath(problem, r.path).valid);
+}

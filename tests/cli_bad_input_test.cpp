@@ -336,3 +336,22 @@ TEST_F(BadInput, RenderOfAResultWithoutPath) {
 }
 
 }  // namespace
+
+// ---- bench campaigns, shards, time scale ----------------------------------------------------------
+
+TEST_F(BadInput, BenchCampaignOptions) {
+  const std::string tiny = std::string(FIBTREE_SOURCE_DIR) + "/tests/data/campaigns/tiny.yaml";
+  expectBadInput("bench --campaign " + tiny + " --shard 3/2", "--shard", "3/2");
+  expectBadInput("bench --campaign " + tiny + " --shard 0/0", "--shard", "0/0");
+  expectBadInput("bench --campaign " + tiny + " --time-scale 0", "--time-scale");
+  expectBadInput("bench --campaign /nonexistent/campaign.yaml", "/nonexistent/campaign.yaml");
+  const std::string unknown = write("name: X\nscenarios:\n  S1: {name: A, filename: " + std::string(FIBTREE_SOURCE_DIR) +
+                                    "/scenarios/data/disks-in-crossing.yaml, planners: [RRT, Magic]}\n");
+  expectBadInput("bench --campaign " + unknown, unknown, "scenarios.S1.planners[1]");
+  const std::string missing = write("name: X\nscenarios:\n  S1: {name: A, filename: no/such.yaml, planners: [RRT]}\n");
+  expectBadInput("bench --campaign " + missing, missing, "scenarios.S1.filename");
+  expectBadInput("bench multi-disks-prioritization --planners drrt --runs 1 --time-limit 1 --out " +
+                     (fs::temp_directory_path() / ("fibtree-bad-input-" + std::to_string(::getpid())) / "drrt").string(),
+                 "drrt", "decomposition");
+  expectBadInput("graph /nonexistent/runs.csv", "/nonexistent/runs.csv");
+}
