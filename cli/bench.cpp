@@ -2,6 +2,7 @@
 // OMPL 1.5 benchmark log (what the paper's tooling reads: ompl_benchmark_statistics.py, Planner
 // Arena, the success-graph plotter) and the success graph; every run is a row of runs.csv.
 #include "bench.hpp"
+#include "output_error.hpp"
 
 #include <unistd.h>
 
@@ -113,7 +114,7 @@ RunRecord record(const engine::Problem& problem, const engine::Result& r, int ru
 constexpr const char* kStatusNames[] = {"Unknown status", "Invalid start", "Invalid goal", "Unrecognized goal type",
                                         "Timeout",        "Approximate solution", "Exact solution", "Crash",
                                         "Abort",          "Vertex limit",  "Invalid input",
-                                        "Memory limit"};
+                                        "Memory limit",   "Internal error"};
 
 int omplStatusIndex(engine::Status s) {
   switch (s) {
@@ -124,6 +125,7 @@ int omplStatusIndex(engine::Status s) {
     case engine::Status::VertexLimit: return 9;
     case engine::Status::InvalidInput: return 10;
     case engine::Status::MemoryLimit: return 11;
+    case engine::Status::InternalError: return 12;
   }
   return 0;
 }
@@ -258,9 +260,9 @@ void writeOmplLog(const LogInput& in, const std::string& path) {
     s << ".\n";
   }
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write the benchmark log");
+  if (!out) throw OutputError(path + ": cannot write the benchmark log");
   out << s.str();
-  if (!out.flush()) throw std::runtime_error(path + ": cannot write the benchmark log");
+  if (!out.flush()) throw OutputError(path + ": cannot write the benchmark log");
 }
 
 // ---- runs.csv ------------------------------------------------------------------------------------
@@ -462,11 +464,11 @@ int runBench(const BenchOptions& options) {
 
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) throw std::runtime_error(options.out_dir + ": cannot create the output folder: " + ec.message());
+  if (ec) throw OutputError(options.out_dir + ": cannot create the output folder: " + ec.message());
   const std::filesystem::path out_dir(options.out_dir);
   const std::string csv_path = (out_dir / "runs.csv").string();
   std::ofstream csv(csv_path);
-  if (!csv) throw std::runtime_error(csv_path + ": cannot write the run table");
+  if (!csv) throw OutputError(csv_path + ": cannot write the run table");
   csv << "scenario,planner,threads,run,seed,solved,status,time_s,iterations,vertices,collision_checks,path_length,"
          "iterations_per_s\n";
 
@@ -500,7 +502,7 @@ int runBench(const BenchOptions& options) {
     const double duration = secondsSince(t0);
     progress.endScenario();
     csv.flush();
-    if (!csv) throw std::runtime_error(csv_path + ": cannot write the run table");
+    if (!csv) throw OutputError(csv_path + ": cannot write the run table");
 
     writeOmplLog({sc, options, configs, runs, started, duration}, (out_dir / (sc.key + ".log")).string());
     std::vector<SuccessCurve> curves;

@@ -19,6 +19,7 @@
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "output_error.hpp"
 #include "report.hpp"
 #include "svg.hpp"
 
@@ -26,11 +27,18 @@ namespace {
 
 using namespace fibtree;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInternalError = 3;
 using Clock = std::chrono::steady_clock;
 
 int badInput(const std::string& message) {
   std::cerr << "fibtree: " << message << "\n";
   return kExitBadInput;
+}
+
+// A failure that is fibtree's fault, not the input's: its own exit code, so scripts can tell.
+int internalError(const std::string& message) {
+  std::cerr << "fibtree: internal error: " << message << "\n";
+  return kExitInternalError;
 }
 
 engine::Problem loadScenario(const std::string& name, const std::string& data_dir) {
@@ -54,8 +62,8 @@ struct SolveOptions {
   int threads = coresAvailable();
   std::string output, svg, data_dir;
   std::optional<double> range, goal_bias;
-  std::string tree = "scenario", goal_mode = "top-down", selector = "exponential";
-  bool goal_mode_given = false, selector_given = false;
+  std::string tree = "scenario";
+  std::optional<std::string> goal_mode, selector;  ///< unset: the scenario's, else the default
   bool no_section_search = false;
   bool deterministic = false;
   std::optional<std::size_t> max_vertices;
@@ -88,18 +96,20 @@ Clock::time_point processStart(Clock::time_point now) {
 // Share of --time-limit kept back for writing the result (JSON, SVG): a few ms in practice.
 constexpr double kOutputShare = 0.02;
 
-// Fills the Fibration-RRT choices of `settings` from option strings; returns an error or "".
-std::string applyTreeOptions(const std::string& tree, const std::string& goal_mode, const std::string& selector,
-                             engine::PlannerSettings& settings) {
-  const auto t = engine::parseTreeChoice(tree);
-  if (!t) return "--tree: unknown tree '" + tree + "' (scenario, none, decomposition, prioritization)";
-  const auto g = engine::parseGoalMode(goal_mode);
-  if (!g) return "--goal-mode: unknown goal mode '" + goal_mode + "' (top-down, bottom-up)";
-  const auto s = engine::parseSelector(selector);
-  if (!s) return "--selector: unknown selector '" + selector + "' (exponential, uniform, last-node)";
+// Fills the Fibration-RRT choices of `settings` from the options; returns an error or "".
+std::string applyTreeOptions(const SolveOptions& o, engine::PlannerSettings& settings) {
+  const auto t = engine::parseTreeChoice(o.tree);
+  if (!t) return "--tree: unknown tree '" + o.tree + "' (scenario, none, decomposition, prioritization)";
   settings.tree = *t;
-  settings.goal_mode = *g;
-  settings.selector = *s;
+  if (o.goal_mode) {
+    settings.goal_mode = engine::parseGoalMode(*o.goal_mode);
+    if (!settings.goal_mode) return "--goal-mode: unknown goal mode '" + *o.goal_mode + "' (top-down, bottom-up)";
+  }
+  if (o.selector) {
+    settings.selector = engine::parseSelector(*o.selector);
+    if (!settings.selector) return "--selector: unknown selector '" + *o.selector + "' (exponential, uniform, last-node)";
+  }
+  if (o.no_section_search) settings.section_search = false;
   return {};
 }
 
@@ -115,21 +125,17 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.threads = o.threads;
   settings.range = o.range;
   settings.goal_bias = o.goal_bias;
-  settings.section_search = !o.no_section_search;
   settings.deterministic = o.deterministic;
   if (o.max_vertices) settings.max_vertices = *o.max_vertices;
   settings.max_memory_mb = o.max_memory_mb;
-  settings.section_search_set = o.no_section_search;
-  settings.goal_mode_set = o.goal_mode_given;
-  settings.selector_set = o.selector_given;
-  if (const std::string error = applyTreeOptions(o.tree, o.goal_mode, o.selector, settings); !error.empty())
-    return badInput(error);
+  if (const std::string error = applyTreeOptions(o, settings); !error.empty()) return badInput(error);
   // The solve ends early enough to write the result files within the budget as well.
   scheduler::StopToken stop;
   stop.setDeadline(call_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                                     std::min(o.time_limit_s, 1e9) * (1.0 - kOutputShare))));
   const engine::Result result = engine::solve(problem, settings, &stop);
   if (result.status == engine::Status::InvalidInput) return badInput(problem.source + ": " + result.message);
+  if (result.status == engine::Status::InternalError) return internalError(result.message);
   const nlohmann::json json = cli::resultToJson(problem, result, {o.scenario, o.seed, o.threads});
   if (!o.output.empty()) cli::writeJson(json, o.output);
   if (!o.svg.empty()) cli::writeSceneSvg(problem, result, o.svg);
@@ -281,8 +287,8 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--svg", solve.svg, "Write a top-down picture");
   solve_cmd->add_option("--data-dir", solve.data_dir, "Folder that scenario file names resolve against");
   solve_cmd->add_option("--tree", solve.tree, "Fibration tree: scenario | none | decomposition | prioritization");
-  auto* goal_mode_opt = solve_cmd->add_option("--goal-mode", solve.goal_mode, "top-down | bottom-up");
-  auto* selector_opt = solve_cmd->add_option("--selector", solve.selector, "Node selection: exponential | uniform | last-node");
+  solve_cmd->add_option("--goal-mode", solve.goal_mode, "top-down | bottom-up (default: the scenario's, else top-down)");
+  solve_cmd->add_option("--selector", solve.selector, "Node selection: exponential | uniform | last-node");
   solve_cmd->add_flag("--no-section-search", solve.no_section_search, "Skip the path-section search");
   solve_cmd->add_option("--max-vertices", solve.max_vertices, "Bound on each tree's vertices (status vertex-limit)")
       ->check(numberAtLeast(1, true));
@@ -344,11 +350,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*solve_cmd) {
-      solve.goal_mode_given = goal_mode_opt->count() > 0;
-      solve.selector_given = selector_opt->count() > 0;
-      return runSolve(solve, call_start);
-    }
+    if (*solve_cmd) return runSolve(solve, call_start);
     if (*list_cmd) return runList();
     if (*tree_cmd) {
       const auto choice = engine::parseTreeChoice(tree_choice);
@@ -391,9 +393,12 @@ int main(int argc, char** argv) {
     }
   } catch (const scenarios::ScenarioError& e) {
     return badInput(e.what());
+  } catch (const cli::OutputError& e) {
+    return badInput(e.what());
+  } catch (const std::invalid_argument& e) {  // a library call refusing the input it was given
+    return badInput(e.what());
   } catch (const std::exception& e) {
-    std::cerr << "fibtree: error: " << e.what() << "\n";
-    return kExitBadInput;
+    return internalError(e.what());
   }
   return 0;
 }

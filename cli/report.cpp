@@ -1,4 +1,5 @@
 #include "report.hpp"
+#include "output_error.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,10 @@ nlohmann::json resultToJson(const engine::Problem& problem, const engine::Result
   j["goal_distance"] = result.goal_distance;
   j["range"] = result.range;
   j["goal_bias"] = result.goal_bias;
+  j["goal_mode"] = engine::toString(result.goal_mode);
+  j["selector"] = engine::toString(result.selector);
+  j["section_search"] = result.section_search;
+  j["margin_scale"] = result.margin_scale;
   if (!result.message.empty()) j["message"] = result.message;
   nlohmann::json robots = nlohmann::json::array();
   for (const auto& r : problem.robots) robots.push_back({{"name", r.name}, {"type", r.model->typeName()}});
@@ -44,7 +49,7 @@ nlohmann::json resultToJson(const engine::Problem& problem, const engine::Result
 
 void writeJson(const nlohmann::json& json, const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write the result file");
+  if (!out) throw OutputError(path + ": cannot write the result file");
   out << json.dump(2) << "\n";
 }
 

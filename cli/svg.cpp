@@ -2,6 +2,7 @@
 // Both are written by hand as plain SVG 1.1 so that no plotting tool is needed; coordinates are
 // mapped to pixels here (y flipped), so text is never drawn through a mirroring transform.
 #include "svg.hpp"
+#include "output_error.hpp"
 
 #include <filesystem>
 
@@ -81,10 +82,10 @@ std::vector<double> ticks(double lo, double hi, double step) {
 
 void writeFile(const std::string& text, const std::string& path) {
   std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error(path + ": cannot write the SVG file");
+  if (!out) throw OutputError(path + ": cannot write the SVG file");
   out << text;
   out.flush();
-  if (!out) throw std::runtime_error(path + ": cannot write the SVG file");
+  if (!out) throw OutputError(path + ": cannot write the SVG file");
 }
 
 void beginSvg(std::ostringstream& s, double width, double height) {

@@ -120,6 +120,16 @@ TEST_F(BadInput, NonNumericValue) {
   expectBadInput("solve " + f, f, "robots.A.radius");
 }
 
+TEST_F(BadInput, UnknownPlannerSettingsKeyOrPlanner) {
+  // A typo must say so, not be ignored: the key and the planner name are both checked.
+  const std::string typo_key = write(kValid + "planner_settings:\n  FibrationRrt: {range: 1.0, goal_bais: 0.1}\n");
+  expectBadInput("solve " + typo_key, typo_key, "planner_settings.FibrationRrt.goal_bais");
+  const std::string typo_planner = write(kValid + "planner_settings:\n  FibrationRRT: {range: 1.0}\n");
+  expectBadInput("solve " + typo_planner, typo_planner, "planner_settings.FibrationRRT");
+  const std::string bad_mode = write(kValid + "planner_settings:\n  FibrationRrt: {goal_mode: sideways}\n");
+  expectBadInput("solve " + bad_mode, bad_mode, "planner_settings.FibrationRrt.goal_mode");
+}
+
 TEST_F(BadInput, NegativeTimeLimit) { expectBadInput("solve " + write(kValid) + " --time-limit -1", "--time-limit"); }
 
 TEST_F(BadInput, NonNumericTimeLimit) { expectBadInput("solve " + write(kValid) + " --time-limit soon", "--time-limit"); }

@@ -12,6 +12,7 @@
 #include "node_planner.hpp"
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
+#include "fibtree/scheduler/scheduler.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"

@@ -169,8 +169,8 @@ TEST(DiskScenarios, LoadWithValidStartAndGoal) {
     const auto checker = problem.makeChecker();
     EXPECT_EQ(checker->explainInvalid(problem.start.data()), "") << "start";
     EXPECT_EQ(checker->explainInvalid(problem.goal.data()), "") << "goal";
-    EXPECT_NE(problem.planner_overrides.count("rrt"), 0u) << "planner_settings.RRT";
-    EXPECT_NE(problem.planner_overrides.count("fibration-rrt"), 0u) << "planner_settings.FibrationRrt";
+    EXPECT_NE(problem.planner_overrides.count(fibtree::engine::PlannerKind::Rrt), 0u) << "planner_settings.RRT";
+    EXPECT_NE(problem.planner_overrides.count(fibtree::engine::PlannerKind::FibrationRrt), 0u) << "planner_settings.FibrationRrt";
   }
 }
 

@@ -8,6 +8,7 @@
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "fibtree/spaces/assert.hpp"
 #include "fixtures.hpp"
 
 using namespace fibtree;
@@ -145,5 +146,80 @@ TEST(Solve, ReportsInvalidSettingsAsInvalidInput) {
   settings.time_limit_s = -1.0;
   EXPECT_EQ(engine::solve(problem, settings).status, engine::Status::InvalidInput);
 }
+
+}  // namespace
+
+namespace {
+
+TEST(Settings, CallerThenScenarioThenDefaultAndTheResultSaysWhichWasUsed) {
+  const std::string text = fibtree::testing::kTwoDiskProbe +
+                           "planner_settings:\n  FibrationRrt: {range: 0.7, goal_bias: 0.2, "
+                           "selector_function_type: uniform, use_section_search: false, goal_mode: bottom-up}\n";
+  const engine::Problem problem = scenarios::loadText(text, "probe");
+  engine::PlannerSettings settings;
+  settings.seed = 1;
+  settings.time_limit_s = 30;
+  engine::Result r = engine::solve(problem, settings);
+  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
+  EXPECT_DOUBLE_EQ(r.range, 0.7);
+  EXPECT_DOUBLE_EQ(r.goal_bias, 0.2);
+  EXPECT_EQ(r.selector, scheduler::Selector::Uniform);
+  EXPECT_EQ(r.goal_mode, engine::GoalMode::BottomUp);
+  EXPECT_FALSE(r.section_search);
+
+  settings.range = 0.3;
+  settings.selector = scheduler::Selector::Exponential;
+  settings.section_search = true;
+  r = engine::solve(problem, settings);
+  EXPECT_DOUBLE_EQ(r.range, 0.3) << "the caller's value wins";
+  EXPECT_DOUBLE_EQ(r.goal_bias, 0.2) << "unset by the caller: the scenario's";
+  EXPECT_EQ(r.selector, scheduler::Selector::Exponential);
+  EXPECT_TRUE(r.section_search);
+
+  settings = {};
+  settings.seed = 1;
+  settings.use_scenario_overrides = false;
+  r = engine::solve(problem, settings);
+  EXPECT_DOUBLE_EQ(r.range, 0.2 * problem.space.maxExtent()) << "the default";
+  EXPECT_DOUBLE_EQ(r.goal_bias, 0.05);
+  EXPECT_EQ(r.goal_mode, engine::GoalMode::TopDown);
+  EXPECT_EQ(r.margin_scale, 1.0);
+
+  // The flat RRT reads the original's RRT entry, not Fibration-RRT's.
+  settings = {};
+  settings.planner = engine::PlannerKind::Rrt;
+  r = engine::solve(problem, settings);
+  EXPECT_DOUBLE_EQ(r.range, 0.2 * problem.space.maxExtent());
+}
+
+TEST(Settings, AProblemBuiltInCodeWithBadOverridesIsInvalidInputNamingTheField) {
+  engine::Problem problem = scenarios::loadText(fibtree::testing::kTwoDiskProbe, "probe");
+  problem.planner_overrides[engine::PlannerKind::Rrt].goal_bias = 3.0;
+  const engine::Result r = engine::solve(problem, {});
+  EXPECT_EQ(r.status, engine::Status::InvalidInput);
+  EXPECT_NE(r.message.find("planner_overrides[rrt].goal_bias"), std::string::npos) << r.message;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ErrorTiers, ADemandThatFailsThrowsAnInternalErrorSayingWhere) {
+  try {
+    FIBTREE_DEMAND(1 + 1 == 3, "arithmetic holds");
+    FAIL() << "FIBTREE_DEMAND did not throw";
+  } catch (const fibtree::InternalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("arithmetic holds"), std::string::npos) << what;
+    EXPECT_NE(what.find("planner_test.cpp"), std::string::npos) << what;
+  }
+  EXPECT_NO_THROW(FIBTREE_DEMAND(1 + 1 == 2, "arithmetic holds"));
+}
+
+#ifndef NDEBUG
+TEST(ErrorTiers, AnAssertionThatFailsAbortsInDebugBuilds) {
+  EXPECT_DEATH(FIBTREE_ASSERT(false, "unreachable"), "assertion failed.*unreachable");
+}
+#endif
 
 }  // namespace

@@ -7,7 +7,9 @@
 #include <set>
 
 #include "fibtree/scheduler/quantum_sizer.hpp"
+#include "fibtree/scheduler/scheduler.hpp"
 #include "node_planner.hpp"
+#include "outcome.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"
 
@@ -16,13 +18,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Each node checks its robots grown by the margin solve() chose for the root.
 std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& problem, const FibrationNode& node,
-                                                              const PlannerSettings& settings) {
+                                                              const PlannerSettings& settings, double margin_scale) {
   std::vector<collision::RobotPlacement> placements;
   for (std::size_t r = 0; r < node.robots.size(); ++r) placements.push_back({node.robots[r].model, node.state_offsets[r]});
-  if (settings.safety_margin && settings.margin_scale > 0.0)
+  if (margin_scale > 0.0)
     placements = collision::inflateForResolution(node.space, placements, settings.motion_resolution_fraction,
-                                                 settings.margin_scale);
+                                                 margin_scale);
   return std::make_shared<collision::ValidityChecker>(node.space, problem.world, std::move(placements), true);
 }
 
@@ -144,7 +147,7 @@ scheduler::QuantumSizer makeSizer(const FibrationTree& tree, const PlannerSettin
 }  // namespace
 
 void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const PlannerSettings& settings,
-                     double root_range, double goal_bias, scheduler::StopToken& stop, Result& result) {
+                     const ResolvedSettings& resolved, scheduler::StopToken& stop, Result& result) {
   const int n = tree.size();
   std::vector<std::unique_ptr<NodePlanner>> planners(n);
   const std::shared_ptr<MemoryBudget> budget = makeBudget(settings);
@@ -152,7 +155,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
     max_state = std::max(max_state, node.space.storageSize());
-    auto checker = nodeChecker(problem, node, settings);
+    auto checker = nodeChecker(problem, node, settings, resolved.margin_scale);
     auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
     std::vector<const NodePlanner*> children;
     for (int c : node.children) children.push_back(planners[c].get());
@@ -162,15 +165,15 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     const std::vector<double> goal_state = tree.projectFromRoot(i, problem.goal.data());
     const double threshold = i == 0 ? problem.goal_threshold : settings.child_goal_threshold;
     auto ball = std::make_shared<BallGoal>(motion->checker().space(), goal_state, threshold);
-    if (settings.goal_mode == GoalMode::BottomUp && !children.empty()) {
+    if (resolved.goal_mode == GoalMode::BottomUp && !children.empty()) {
       // The root must still end in the user's goal region: its liftable region is intersected with it.
       setup.goal = std::make_shared<LiftableGoal>(tree, i, children, goal_state, threshold,
                                                   i == 0 ? std::shared_ptr<const GoalRegion>(ball) : nullptr);
     } else {
       setup.goal = ball;
     }
-    setup.range = i == 0 ? root_range : 0.2 * node.space.maxExtent();
-    setup.goal_bias = goal_bias;
+    setup.range = i == 0 ? resolved.range : defaults::kRangeShareOfExtent * node.space.maxExtent();
+    setup.goal_bias = resolved.goal_bias;
     setup.max_vertices = settings.max_vertices;
     setup.budget = budget;
     setup.stop_when_solved = i == 0;
@@ -180,7 +183,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
 
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
-  scheduler::Scheduler sched(items, settings.selector);
+  scheduler::Scheduler sched(items, resolved.selector);
   std::vector<WorkerState> workers(static_cast<std::size_t>(settings.threads));
   for (auto& w : workers) {
     w.scratch.fit(max_state, max_state);
@@ -188,7 +191,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   }
   scheduler::QuantumSizer sizer = makeSizer(tree, settings);
   for (int i = 0; i < n; ++i) sched.setQuantumIterations(i, sizer.iterations(i));
-  std::unique_ptr<std::atomic<bool>[]> started(new std::atomic<bool>[n]);
+  std::vector<std::atomic<bool>> started(n);
   std::vector<std::atomic<double>> first_solution_s(n);
   for (int i = 0; i < n; ++i) {
     started[i].store(false);
@@ -206,7 +209,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (planners[i]->solved() && tree.isLeaf(i)) noteSolved(i);
 
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
-    if (!started[id].exchange(true) && settings.section_search && !tree.isLeaf(id)) {
+    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
       SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();

@@ -1,12 +1,15 @@
 #pragma once
 // Internal: Fibration-RRT (Alg. 1-6) over a fibration tree, driven by the central scheduler.
 #include "fibtree/engine/fibration_tree.hpp"
-#include "fibtree/engine/planner.hpp"
+#include "fibtree/engine/problem.hpp"
+#include "fibtree/engine/settings.hpp"
+#include "fibtree/scheduler/stop_token.hpp"
+#include "solve_context.hpp"
 
 namespace fibtree::engine::detail {
 
 /// Plans over `tree` (node 0 = the problem's root space); fills status, path, counts and per-node stats.
 void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const PlannerSettings& settings,
-                     double root_range, double goal_bias, scheduler::StopToken& stop, Result& result);
+                     const ResolvedSettings& resolved, scheduler::StopToken& stop, Result& result);
 
 }  // namespace fibtree::engine::detail

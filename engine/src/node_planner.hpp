@@ -207,12 +207,4 @@ class NodePlanner {
   std::size_t fixed_bytes_ = 0, bytes_per_vertex_ = 0;
 };
 
-struct Problem;
-struct Result;
-struct PlannerSettings;
-/// Status, goal distance and path of a root planner that ended unsolved for `reason` (planner.cpp).
-void finishUnsolved(const NodePlanner& root, const Problem& problem, scheduler::StopReason reason, Result& result);
-/// The budget all trees of one solve share; null when settings.max_memory_mb is unset.
-std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings);
-
 }  // namespace fibtree::engine

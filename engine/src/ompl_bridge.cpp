@@ -25,8 +25,10 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include "fibtree/engine/ompl_bridge.hpp"
+#include "outcome.hpp"
 #include "fibtree/spaces/rng.hpp"
 
 namespace fibtree::engine {
@@ -273,7 +275,7 @@ ob::SpaceInformationPtr makeOmplSpaceInformation(const Problem& problem,
 
 namespace detail {
 
-void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, double range, double goal_bias,
+void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
                       std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop,
                       Result& result) {
   // OMPL logs every solve at INFO level; warnings and errors still get through. Global, so once.
@@ -298,14 +300,14 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
     const SeededRrt* rrt = nullptr;
     if (parallel) {
       auto p = std::make_shared<og::pRRT>(si);
-      p->setRange(range);
-      p->setGoalBias(goal_bias);
+      p->setRange(resolved.range);
+      p->setGoalBias(resolved.goal_bias);
       p->setThreadCount(static_cast<unsigned>(settings.threads));
       planner = p;
     } else {
       auto p = std::make_shared<SeededRrt>(si, settings.seed);
-      p->setRange(range);
-      p->setGoalBias(goal_bias);
+      p->setRange(resolved.range);
+      p->setGoalBias(resolved.goal_bias);
       rrt = p.get();
       planner = p;
     }
@@ -347,23 +349,13 @@ void solveWithOmplRrt(const Problem& problem, const PlannerSettings& settings, d
       result.goal_distance = result.path.empty() ? 0.0 : space.distance(result.path.back().data(), problem.goal.data());
       return;
     }
-    // As planner.cpp's finishUnsolved: approximate only after a timeout (a bound keeps its status
-    // and the path) and only if the tree got closer than the start; goal_distance is the tree's
-    // best either way (RRT's approximate path never ends at the start, so the start is compared
-    // separately).
-    result.status = statusOnStop(stop.reason());
+    // RRT's approximate path never ends at the start, so the start is compared separately.
+    std::vector<std::vector<double>> path;
+    if (pdef->hasApproximateSolution()) path = toPath(pdef->getSolutionPath(), n);
     const double start_distance = space.distance(problem.start.data(), problem.goal.data());
-    result.goal_distance = start_distance;
-    if (pdef->hasApproximateSolution()) {
-      auto path = toPath(pdef->getSolutionPath(), n);
-      const double d = path.empty() ? start_distance : space.distance(path.back().data(), problem.goal.data());
-      if (d < start_distance) {
-        result.goal_distance = d;
-        if (result.status == Status::Timeout) result.status = Status::Approximate;
-        if (result.status != Status::Cancelled) result.path = std::move(path);
-      }
-    }
-  } catch (const std::exception& e) {  // ompl::Exception is a std::runtime_error
+    const double path_distance = path.empty() ? start_distance : space.distance(path.back().data(), problem.goal.data());
+    finishUnsolved(stop.reason(), std::move(path), path_distance, start_distance, result);
+  } catch (const ompl::Exception& e) {  // OMPL refusing the problem; anything else is a bug (solve())
     result.status = Status::InvalidInput;
     result.message = std::string("OMPL RRT: ") + e.what();
   }

@@ -5,93 +5,11 @@
 #include <stdexcept>
 
 #include "fibration_rrt.hpp"
-#include "node_planner.hpp"
 #include "ompl_bridge.hpp"
+#include "rrt.hpp"
+#include "solve_context.hpp"
 
 namespace fibtree::engine {
-
-const char* toString(Status status) {
-  switch (status) {
-    case Status::Exact: return "exact";
-    case Status::Approximate: return "approximate";
-    case Status::Timeout: return "timeout";
-    case Status::Cancelled: return "cancelled";
-    case Status::InvalidInput: return "invalid-input";
-    case Status::VertexLimit: return "vertex-limit";
-    case Status::MemoryLimit: return "memory-limit";
-  }
-  return "unknown";
-}
-
-const char* toString(PlannerKind planner) {
-  switch (planner) {
-    case PlannerKind::FibrationRrt: return "fibration-rrt";
-    case PlannerKind::Rrt: return "rrt";
-    case PlannerKind::OmplRrt: return "ompl-rrt";
-    case PlannerKind::OmplPrrt: return "ompl-prrt";
-  }
-  return "unknown";
-}
-
-const char* toString(TreeChoice tree) {
-  switch (tree) {
-    case TreeChoice::Scenario: return "scenario";
-    case TreeChoice::None: return "none";
-    case TreeChoice::Decomposition: return "decomposition";
-    case TreeChoice::Prioritization: return "prioritization";
-  }
-  return "unknown";
-}
-
-std::optional<TreeChoice> parseTreeChoice(const std::string& name) {
-  for (TreeChoice t : {TreeChoice::Scenario, TreeChoice::None, TreeChoice::Decomposition, TreeChoice::Prioritization})
-    if (name == toString(t)) return t;
-  return std::nullopt;
-}
-
-std::optional<GoalMode> parseGoalMode(const std::string& name) {
-  if (name == "top-down") return GoalMode::TopDown;
-  if (name == "bottom-up") return GoalMode::BottomUp;
-  return std::nullopt;
-}
-
-std::optional<scheduler::Selector> parseSelector(const std::string& name) {
-  if (name == "exponential") return scheduler::Selector::Exponential;
-  if (name == "uniform") return scheduler::Selector::Uniform;
-  if (name == "last-node" || name == "last_level") return scheduler::Selector::LastNode;
-  return std::nullopt;
-}
-
-FibrationTree buildTree(const Problem& problem, TreeChoice choice) {
-  if (choice == TreeChoice::Scenario) return problem.tree.size() > 0 ? problem.tree : problem.rootOnlyTree();
-  FibrationTree tree = problem.rootOnlyTree();
-  if (choice == TreeChoice::None || problem.robots.size() < 2) return tree;
-  const std::vector<NodeRobot> all = tree.node(0).robots;
-  if (choice == TreeChoice::Decomposition) {
-    for (const NodeRobot& r : all) tree.connect(0, tree.addNode(r.name, {r}));
-  } else {
-    // Robot 1 first: each node drops the last robot of its parent.
-    int parent = 0;
-    for (std::size_t k = all.size() - 1; k >= 1; --k) {
-      std::vector<NodeRobot> prefix(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k));
-      std::string name = prefix.size() == 1 ? prefix[0].name : "[" + prefix.front().name + ".." + prefix.back().name + "]";
-      const int child = tree.addNode(std::move(name), std::move(prefix));
-      tree.connect(parent, child);
-      parent = child;
-    }
-  }
-  tree.finish(problem.space.metric());
-  return tree;
-}
-
-std::vector<std::string> plannerNames() { return {"fibration-rrt", "rrt", "ompl-rrt", "ompl-prrt"}; }
-
-std::optional<PlannerKind> parsePlanner(const std::string& name) {
-  for (PlannerKind k : {PlannerKind::FibrationRrt, PlannerKind::Rrt, PlannerKind::OmplRrt, PlannerKind::OmplPrrt})
-    if (name == toString(k)) return k;
-  return std::nullopt;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -129,54 +47,93 @@ void checkSettings(const PlannerSettings& s) {
           "max_memory_mb is not supported by ompl-prrt (its tree size is not observable while it runs)");
 }
 
-}  // namespace
 
-Status statusOnStop(scheduler::StopReason reason) {
-  switch (reason) {
-    case scheduler::StopReason::Cancelled: return Status::Cancelled;
-    case scheduler::StopReason::VertexLimit: return Status::VertexLimit;
-    case scheduler::StopReason::MemoryLimit: return Status::MemoryLimit;
-    default: return Status::Timeout;
+// Planners check grown robots so that their discrete checks hold continuously; a start or goal
+// closer to an obstacle than the margin gets a smaller margin (down to none), never a refusal.
+// Returns the root checker the planners use; sets the margin used.
+std::shared_ptr<const collision::ValidityChecker> plannersChecker(const Problem& problem, const PlannerSettings& settings,
+                                                                  std::shared_ptr<const collision::ValidityChecker> exact,
+                                                                  Result& result) {
+  result.margin_scale = 0.0;
+  if (!settings.safety_margin) return exact;
+  std::vector<collision::RobotPlacement> placements;
+  for (const RobotInstance& r : problem.robots) placements.push_back({r.model, r.state_offset});
+  for (double scale : {1.0, 0.5, 0.25}) {
+    auto grown = std::make_shared<collision::ValidityChecker>(
+        problem.space, problem.world,
+        collision::inflateForResolution(problem.space, placements, settings.motion_resolution_fraction, scale));
+    if (grown->explainInvalid(problem.start.data()).empty() && grown->explainInvalid(problem.goal.data()).empty()) {
+      result.margin_scale = scale;
+      if (scale < 1.0)
+        result.message = "start or goal lies within the planners' safety margin: margin scaled to " + std::to_string(scale);
+      return grown;
+    }
   }
+  result.message = "start or goal lies within the planners' safety margin: planning without one";
+  return exact;
 }
 
-// A timeout that got closer to the goal is Approximate; a bound that stopped the solve keeps its
-// status and hands back what the tree has. A cancel returns no path: the caller asked for none.
-void finishUnsolved(const NodePlanner& node, const Problem& problem, scheduler::StopReason reason, Result& result) {
-  result.status = statusOnStop(reason);
-  result.goal_distance = node.pathGoalDistance();
-  const double start_distance = node.setup().goal->distance(problem.start.data());
-  if (node.vertices() < 2 || !(result.goal_distance < start_distance)) return;
-  if (result.status == Status::Timeout) result.status = Status::Approximate;
-  if (result.status != Status::Cancelled) result.path = node.path();
+// Precedence for each optional setting: the caller's, then the scenario's planner_settings, then
+// the default. Recorded in the result, so that a run can be repeated.
+detail::ResolvedSettings resolve(const Problem& problem, const PlannerSettings& settings, Result& result) {
+  ScenarioPlannerOverrides scenario;
+  if (settings.use_scenario_overrides) {
+    const auto it = problem.planner_overrides.find(settings.planner);
+    if (it != problem.planner_overrides.end()) scenario = it->second;
+  }
+  detail::ResolvedSettings r;
+  r.range = settings.range.value_or(scenario.range.value_or(defaults::kRangeShareOfExtent * problem.space.maxExtent()));
+  r.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(defaults::kGoalBias));
+  r.goal_mode = settings.goal_mode.value_or(scenario.goal_mode.value_or(defaults::kGoalMode));
+  r.selector = settings.selector.value_or(scenario.selector.value_or(defaults::kSelector));
+  r.section_search = settings.section_search.value_or(scenario.section_search.value_or(defaults::kSectionSearch));
+  r.margin_scale = result.margin_scale;
+  result.range = r.range;
+  result.goal_bias = r.goal_bias;
+  result.goal_mode = r.goal_mode;
+  result.selector = r.selector;
+  result.section_search = r.section_search;
+  return r;
 }
 
-std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings) {
-  if (!settings.max_memory_mb) return nullptr;
-  return std::make_shared<MemoryBudget>(static_cast<std::size_t>(std::min(*settings.max_memory_mb, 1e12) * (1 << 20)));
-}
-
-namespace {
-
-void runRrt(NodePlanner& node, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result) {
-  // The bare extend loop: one thread, one stream, no scheduler.
-  spaces::Rng rng(spaces::streamSeed(settings.seed, 0, 0));
-  collision::CollisionContext ctx;
-  ctx.interrupt = interruptOn(stop);
-  ExtendScratch scratch;
-  scratch.fit(node.space().storageSize());
-  while (!node.solved() && !stop.stopRequested()) node.expand(settings.iterations_per_quantum, rng, ctx, scratch, stop);
-  result.collision_checks = ctx.state_checks;
+// Everything after validation. Throws TreeError for a tree that cannot be built; any other
+// exception is a bug.
+void plan(const Problem& problem, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result) {
+  const auto exact = problem.makeChecker();
+  for (const auto* which : {&problem.start, &problem.goal}) {
+    const std::string why = exact->explainInvalid(which->data());
+    if (!why.empty()) {
+      result.status = Status::InvalidInput;
+      result.message = std::string(which == &problem.start ? "start" : "goal") + " is invalid: " + why;
+      return;
+    }
+  }
+  const auto checker = plannersChecker(problem, settings, exact, result);
+  auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
+  const detail::ResolvedSettings resolved = resolve(problem, settings, result);
+  switch (settings.planner) {
+    case PlannerKind::OmplRrt:
+    case PlannerKind::OmplPrrt:
+      detail::solveWithOmplRrt(problem, settings, resolved, motion, stop, result);
+      return;
+    case PlannerKind::FibrationRrt:
+      detail::runFibrationRrt(problem, buildTree(problem, settings.tree), settings, resolved, stop, result);
+      return;
+    case PlannerKind::Rrt:
+      detail::runRrt(problem, settings, resolved, motion, stop, result);
+      return;
+  }
+  throw std::logic_error("solve: planner kind " + std::to_string(static_cast<int>(settings.planner)) + " has no branch");
 }
 
 }  // namespace
 
-Result solve(const Problem& problem, const PlannerSettings& settings, scheduler::StopToken* external_stop) {
+Result solve(const Problem& problem, const PlannerSettings& settings, const scheduler::StopToken* caller_stop) {
   const auto t0 = Clock::now();
   Result result;
   result.planner = toString(settings.planner);
-  scheduler::StopToken own_stop;
-  scheduler::StopToken& stop = external_stop ? *external_stop : own_stop;
+  // The solve's own token: it follows the caller's, and only it is ever tripped by the solve.
+  scheduler::StopToken stop(caller_stop);
   try {
     checkSettings(settings);
     problem.validate();
@@ -186,90 +143,19 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
     return result;
   }
   // The time limit covers the whole call, set-up included.
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                                  std::min(settings.time_limit_s, 1e9)));
-  if (deadline < stop.deadline()) stop.setDeadline(deadline);
-
-  const auto exact = problem.makeChecker();
-  for (const auto* which : {&problem.start, &problem.goal}) {
-    const std::string why = exact->explainInvalid(which->data());
-    if (!why.empty()) {
-      result.status = Status::InvalidInput;
-      result.message = std::string(which == &problem.start ? "start" : "goal") + " is invalid: " + why;
-      return result;
-    }
-  }
-  // Planners check grown robots so that their discrete checks hold continuously; a start or goal
-  // closer to an obstacle than the margin gets a smaller margin (down to none), never a refusal.
-  PlannerSettings planning = settings;
-  std::shared_ptr<const collision::ValidityChecker> checker = exact;
-  if (settings.safety_margin) {
-    std::vector<collision::RobotPlacement> placements;
-    for (const RobotInstance& r : problem.robots) placements.push_back({r.model, r.state_offset});
-    planning.margin_scale = 0.0;
-    for (double scale : {1.0, 0.5, 0.25}) {
-      auto grown = std::make_shared<collision::ValidityChecker>(
-          problem.space, problem.world,
-          collision::inflateForResolution(problem.space, placements, settings.motion_resolution_fraction, scale));
-      if (grown->explainInvalid(problem.start.data()).empty() && grown->explainInvalid(problem.goal.data()).empty()) {
-        checker = grown;
-        planning.margin_scale = scale;
-        break;
-      }
-    }
-    if (planning.margin_scale < 1.0)
-      result.message = "start or goal lies within the planners' safety margin: margin scaled to " +
-                       std::to_string(planning.margin_scale);
-  }
-  auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
-  // Precedence: explicit settings, then the scenario's planner_settings, then the paper's defaults.
-  ScenarioPlannerOverrides scenario;
-  if (settings.use_scenario_overrides) {
-    const auto it = problem.planner_overrides.find(result.planner);
-    if (it != problem.planner_overrides.end()) scenario = it->second;
-  }
-  result.range = settings.range.value_or(scenario.range.value_or(0.2 * problem.space.maxExtent()));
-  // A scenario's goal mode, selector and section-search switch apply unless the caller chose.
-  PlannerSettings effective = planning;
-  if (settings.use_scenario_overrides) {
-    if (scenario.goal_mode && !settings.goal_mode_set) effective.goal_mode = *parseGoalMode(*scenario.goal_mode);
-    if (scenario.selector && !settings.selector_set) effective.selector = *parseSelector(*scenario.selector);
-    if (scenario.section_search && !settings.section_search_set) effective.section_search = *scenario.section_search;
-  }
-  result.goal_bias = settings.goal_bias.value_or(scenario.goal_bias.value_or(0.05));
-  if (settings.planner == PlannerKind::OmplRrt || settings.planner == PlannerKind::OmplPrrt) {
-    detail::solveWithOmplRrt(problem, planning, result.range, result.goal_bias, motion, stop, result);
-  } else if (settings.planner == PlannerKind::FibrationRrt) {
-    FibrationTree tree;
-    try {
-      tree = buildTree(problem, settings.tree);
-    } catch (const TreeError& e) {
-      result.status = Status::InvalidInput;
-      result.message = std::string("fibration tree: ") + e.what();
-      return result;
-    }
-    detail::runFibrationRrt(problem, tree, effective, result.range, result.goal_bias, stop, result);
-  } else {
-    NodeSetup setup;
-    setup.motion = motion;
-    setup.start = problem.start;
-    setup.goal = std::make_shared<BallGoal>(checker->space(), problem.goal, problem.goal_threshold);
-    setup.range = result.range;
-    setup.goal_bias = result.goal_bias;
-    setup.max_vertices = settings.max_vertices;
-    setup.budget = makeBudget(settings);
-    NodePlanner node(std::move(setup));
-    runRrt(node, settings, stop, result);
-    result.iterations = node.iterations();
-    result.vertices = node.vertices();
-    result.tree_bytes = node.treeBytes();
-    if (node.solved()) {
-      result.status = Status::Exact;
-      result.path = node.path();
-      result.goal_distance = node.pathGoalDistance();
-    } else {
-      finishUnsolved(node, problem, stop.reason(), result);
-    }
+  stop.setDeadline(t0 + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(std::min(settings.time_limit_s, 1e9))));
+  try {
+    plan(problem, settings, stop, result);
+  } catch (const TreeError& e) {
+    result = Result{};
+    result.planner = toString(settings.planner);
+    result.status = Status::InvalidInput;
+    result.message = std::string("fibration tree: ") + e.what();
+  } catch (const std::exception& e) {
+    result.status = Status::InternalError;
+    result.path.clear();
+    result.message = std::string("internal error in ") + result.planner + ": " + e.what();
   }
   result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;

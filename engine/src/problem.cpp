@@ -57,6 +57,35 @@ void Problem::validate() const {
       throw std::invalid_argument("problem: robot " + r.name + " is not placed inside the root state");
   if (tree.size() > 0 && tree.node(0).space.storageSize() != space.storageSize())
     throw std::invalid_argument("problem: the fibration tree's root does not match the root space");
+  for (const auto& [planner, o] : planner_overrides) {
+    const std::string where = std::string("problem: planner_overrides[") + toString(planner) + "].";
+    if (o.range && !(*o.range > 0.0 && std::isfinite(*o.range)))
+      throw std::invalid_argument(where + "range must be a finite number > 0");
+    if (o.goal_bias && !(*o.goal_bias >= 0.0 && *o.goal_bias <= 1.0))
+      throw std::invalid_argument(where + "goal_bias must be in [0, 1]");
+  }
+}
+
+FibrationTree buildTree(const Problem& problem, TreeChoice choice) {
+  if (choice == TreeChoice::Scenario) return problem.tree.size() > 0 ? problem.tree : problem.rootOnlyTree();
+  FibrationTree tree = problem.rootOnlyTree();
+  if (choice == TreeChoice::None || problem.robots.size() < 2) return tree;
+  const std::vector<NodeRobot> all = tree.node(0).robots;
+  if (choice == TreeChoice::Decomposition) {
+    for (const NodeRobot& r : all) tree.connect(0, tree.addNode(r.name, {r}));
+  } else {
+    // Robot 1 first: each node drops the last robot of its parent.
+    int parent = 0;
+    for (std::size_t k = all.size() - 1; k >= 1; --k) {
+      std::vector<NodeRobot> prefix(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k));
+      std::string name = prefix.size() == 1 ? prefix[0].name : "[" + prefix.front().name + ".." + prefix.back().name + "]";
+      const int child = tree.addNode(std::move(name), std::move(prefix));
+      tree.connect(parent, child);
+      parent = child;
+    }
+  }
+  tree.finish(problem.space.metric());
+  return tree;
 }
 
 }  // namespace fibtree::engine

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "fibtree/engine/fibration_tree.hpp"
-#include "fibtree/engine/planner.hpp"
+#include "fibtree/engine/settings.hpp"
 #include "node_planner.hpp"
 
 namespace fibtree::engine::detail {

@@ -601,13 +601,35 @@ std::vector<double> readJointConfig(const Reader& problem, const std::string& wh
   return state;
 }
 
+// The planners a planner_settings key names: the original's names (FibrationRrt* is Fibration-RRT,
+// RRT the flat RRT, ours and OMPL's) or fibtree's own ("rrt", "ompl-rrt", ...).
+std::vector<engine::PlannerKind> plannersNamed(const std::string& name) {
+  if (name.rfind("FibrationRrt", 0) == 0) return {engine::PlannerKind::FibrationRrt};
+  if (name == "RRT") return {engine::PlannerKind::Rrt, engine::PlannerKind::OmplRrt};
+  if (const auto kind = engine::parsePlanner(name)) return {*kind};
+  return {};
+}
+
 void loadPlannerSettings(const Reader& root, Problem& problem) {
   if (!root.has("planner_settings")) return;
   const YAML::Node settings = root.node()["planner_settings"];
   if (!settings.IsMap()) root.fail("planner_settings", "expected a map of planner names");
+  static const char* const kKeys[] = {"range", "goal_bias", "goal_mode", "selector_function_type", "use_section_search"};
   for (auto it = settings.begin(); it != settings.end(); ++it) {
     const std::string name = it->first.as<std::string>();
     const Reader r(root.file(), it->second, "planner_settings." + name);
+    const std::vector<engine::PlannerKind> kinds = plannersNamed(name);
+    if (kinds.empty()) {
+      std::string known = "FibrationRrt..., RRT";
+      for (const std::string& n : engine::plannerNames()) known += ", " + n;
+      root.fail("planner_settings." + name, "unknown planner '" + name + "' (known: " + known + ")");
+    }
+    if (!it->second.IsMap()) root.fail("planner_settings." + name, "expected a map of settings");
+    for (auto key = it->second.begin(); key != it->second.end(); ++key) {
+      const std::string k = key->first.as<std::string>();
+      if (std::find(std::begin(kKeys), std::end(kKeys), k) == std::end(kKeys))
+        r.fail(k, "unknown setting (known: range, goal_bias, goal_mode, selector_function_type, use_section_search)");
+    }
     engine::ScenarioPlannerOverrides o;
     if (r.has("range")) {
       o.range = r.number("range");
@@ -618,24 +640,15 @@ void loadPlannerSettings(const Reader& root, Problem& problem) {
       if (!(*o.goal_bias >= 0 && *o.goal_bias <= 1)) r.fail("goal_bias", "must be in [0, 1]");
     }
     if (r.has("goal_mode")) {
-      o.goal_mode = r.text("goal_mode");
-      if (*o.goal_mode != "top-down" && *o.goal_mode != "bottom-up") r.fail("goal_mode", "expected top-down or bottom-up");
+      o.goal_mode = engine::parseGoalMode(r.text("goal_mode"));
+      if (!o.goal_mode) r.fail("goal_mode", "expected top-down or bottom-up");
     }
     if (r.has("selector_function_type")) {
-      o.selector = r.text("selector_function_type");
-      if (*o.selector != "exponential" && *o.selector != "uniform" && *o.selector != "last_level" && *o.selector != "last-node")
-        r.fail("selector_function_type", "expected exponential, uniform or last_level");
+      o.selector = engine::parseSelector(r.text("selector_function_type"));
+      if (!o.selector) r.fail("selector_function_type", "expected exponential, uniform or last_level");
     }
     if (r.has("use_section_search")) o.section_search = r.flag("use_section_search", true);
-    // The original's names: FibrationRrt* is Fibration-RRT, RRT is the flat RRT (ours and OMPL's).
-    if (name.rfind("FibrationRrt", 0) == 0) {
-      problem.planner_overrides["fibration-rrt"] = o;
-    } else if (name == "RRT") {
-      problem.planner_overrides["rrt"] = o;
-      problem.planner_overrides["ompl-rrt"] = o;
-    } else {
-      problem.planner_overrides[name] = o;  // our own names ("rrt", ...) or ignored
-    }
+    for (engine::PlannerKind kind : kinds) problem.planner_overrides[kind] = o;
   }
 }
 

@@ -11,6 +11,7 @@
 #include "fibtree/collision/robot.hpp"
 #include "fibtree/collision/world.hpp"
 #include "fibtree/engine/fibration_tree.hpp"
+#include "fibtree/engine/settings.hpp"
 #include "fibtree/spaces/space.hpp"
 
 namespace fibtree::engine {
@@ -23,12 +24,13 @@ struct RobotInstance {
   int config_offset = 0; ///< where its numbers start in a root configuration
 };
 
-/// What a scenario file may set for the planner (its planner_settings); unset fields keep defaults.
+/// What a scenario file may set for a planner (its planner_settings): the optional fields of
+/// PlannerSettings that the caller left unset take these; unset here means the default.
 struct ScenarioPlannerOverrides {
   std::optional<double> range;
   std::optional<double> goal_bias;
-  std::optional<std::string> goal_mode;  ///< "top-down" | "bottom-up"
-  std::optional<std::string> selector;   ///< "exponential" | "uniform" | "last-node"
+  std::optional<GoalMode> goal_mode;
+  std::optional<scheduler::Selector> selector;
   std::optional<bool> section_search;
 };
 
@@ -43,15 +45,19 @@ struct Problem {
   double goal_threshold = 0.0;  ///< goal region: ball of this radius in the space's metric (0: exact)
   /// The scenario's own fibration tree (its `projections`; root only when there are none).
   FibrationTree tree;
-  /// planner_settings of the scenario, by fibtree planner name ("fibration-rrt", "rrt", ...).
-  std::map<std::string, ScenarioPlannerOverrides> planner_overrides;
+  /// planner_settings of the scenario, by planner.
+  std::map<PlannerKind, ScenarioPlannerOverrides> planner_overrides;
 
   /// The validity checker for the root space (all robots, pairwise contacts on): exact geometry.
   std::shared_ptr<const collision::ValidityChecker> makeChecker() const;
   /// A root-only tree over the problem's robots.
   FibrationTree rootOnlyTree() const;
-  /// Throws std::invalid_argument naming the first broken contract (sizes, finiteness, bounds).
+  /// Throws std::invalid_argument naming the first broken contract (sizes, finiteness, bounds,
+  /// overrides out of range).
   void validate() const;
 };
+
+/// The tree Fibration-RRT would plan over for this problem and choice (throws TreeError).
+FibrationTree buildTree(const Problem& problem, TreeChoice choice);
 
 }  // namespace fibtree::engine

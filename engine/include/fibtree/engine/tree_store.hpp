@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "fibtree/spaces/assert.hpp"
+
 namespace fibtree::engine {
 
 using VertexId = std::uint32_t;
@@ -44,9 +46,11 @@ class TreeStore {
 
   /// Requires id < size() (or that the caller added `id` itself).
   const double* state(VertexId id) const {
+    FIBTREE_ASSERT(id < claimed_.load(std::memory_order_relaxed), "TreeStore::state: no such vertex");
     return chunks_[id >> kChunkBits].load(std::memory_order_acquire)->states + (id & (kChunkSize - 1)) * state_size_;
   }
   VertexId parent(VertexId id) const {
+    FIBTREE_ASSERT(id < claimed_.load(std::memory_order_relaxed), "TreeStore::parent: no such vertex");
     return chunks_[id >> kChunkBits].load(std::memory_order_acquire)->parents[id & (kChunkSize - 1)];
   }
 

@@ -17,13 +17,12 @@
 
 #include <tbb/task_arena.h>
 
+#include "fibtree/scheduler/selector.hpp"
 #include "fibtree/scheduler/stop_token.hpp"
 #include "fibtree/spaces/rng.hpp"
 
 
 namespace fibtree::scheduler {
-
-enum class Selector { Exponential, Uniform, LastNode };
 
 /// Runs work(0) on the calling thread and work(1..threads-1) as tasks of the current TBB arena,
 /// and returns when all have. Exceptions propagate (the first one). Under ThreadSanitizer the

@@ -1,0 +1,150 @@
+#pragma once
+// What a solve takes and what it gives back: PlannerSettings in, Result out.
+//
+//   fibtree::engine::PlannerSettings settings{.planner = PlannerKind::FibrationRrt, .seed = 7};
+//
+// Threading: plain values; copy them freely between threads.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fibtree/scheduler/selector.hpp"
+
+namespace fibtree::engine {
+
+enum class PlannerKind {
+  FibrationRrt,  ///< Fibration-RRT over the problem's fibration tree (root only: PlanNode alone)
+  Rrt,           ///< the bare RRT extend loop on the root space
+  OmplRrt,       ///< OMPL's RRT on the same space, checker, metric and resolution
+  OmplPrrt,      ///< OMPL's pRRT (its own std::threads, `threads` of them) on the same problem
+};
+
+/// Which fibration tree Fibration-RRT plans over.
+enum class TreeChoice {
+  Scenario,        ///< the scenario's own `projections` (root only when it has none)
+  None,            ///< root only: Fibration-RRT is PlanNode alone
+  Decomposition,   ///< one parallel fibration onto each robot
+  Prioritization,  ///< a chain of sequential fibrations, robots in scenario order (robot 1 first)
+};
+
+/// How the nodes below the root get their goals (paper, Sec. "Goal Setting").
+enum class GoalMode {
+  TopDown,   ///< project the root goal down; children use the child threshold
+  BottomUp,  ///< leaf goals lifted upwards: a node's goal is the liftable region of its children's
+};
+
+/// Why a solve ended. Exact is the only solved status.
+enum class Status {
+  Exact,          ///< a path from the start into the goal region
+  Approximate,    ///< timed out; the path ends at the vertex nearest the goal
+  Timeout,        ///< timed out with nothing nearer the goal than the start
+  Cancelled,      ///< the caller's stop token tripped
+  InvalidInput,   ///< bad settings or problem (message names the field)
+  VertexLimit,    ///< a tree reached max_vertices
+  MemoryLimit,    ///< the trees reached max_memory_mb
+  InternalError,  ///< a bug in fibtree (message says where); not the caller's fault
+};
+
+/// Settings of one solve. Fields a scenario's planner_settings may set are std::optional: unset
+/// means "the scenario's value, else the default given"; set means the caller's value wins.
+struct PlannerSettings {
+  PlannerKind planner = PlannerKind::FibrationRrt;
+  double time_limit_s = 10.0;  ///< for the whole call, set-up included
+  std::uint64_t seed = 0;
+  int threads = 1;
+  /// Run the workers as tasks of the TBB arena the caller is in (call solve() inside your own
+  /// task_arena::execute to bound its threads together with your other work) instead of an arena
+  /// of `threads` slots of the solve's own. `threads` workers are still started.
+  bool use_caller_arena = false;
+  std::optional<double> range;      ///< default: 0.2 x the space's largest extent
+  std::optional<double> goal_bias;  ///< default 0.05
+  double motion_resolution_fraction = 0.001;  ///< of each robot's largest extent
+  /// Grow robots by half a check step (see collision::inflateForResolution) so that every
+  /// returned path is valid at any finer resolution; off: plain discrete checks.
+  bool safety_margin = true;
+  std::size_t max_vertices = std::size_t{1} << 22;  ///< per tree; status VertexLimit when one is full
+  /// Bound on the bytes all trees of the solve hold together (stores and nearest indexes, MiB);
+  /// status MemoryLimit when the next vertex would pass it. Unset: no bound.
+  std::optional<double> max_memory_mb;
+  std::uint64_t iterations_per_quantum = 16;  ///< RRT iterations per scheduler quantum (a node's first, if adaptive)
+  bool adaptive_quantum = true;  ///< quanta of about 75 us per node (scheduler/quantum_sizer.hpp)
+  /// Bit-identical results for a seed at any thread count: rounds of `quanta_per_round` quanta
+  /// against frozen trees, merged in a fixed order (costs a barrier per round).
+  bool deterministic = false;
+  int quanta_per_round = 8;
+  /// Apply the scenario's planner_settings to the optional fields left unset here.
+  bool use_scenario_overrides = true;
+
+  // Fibration-RRT (defaults: the paper's and the authors' latest code).
+  TreeChoice tree = TreeChoice::Scenario;
+  std::optional<GoalMode> goal_mode;             ///< default TopDown
+  std::optional<scheduler::Selector> selector;   ///< default Exponential
+  std::optional<bool> section_search;            ///< Alg. 6 when a node starts; default on
+  double child_goal_threshold = 0.1;   ///< goal threshold of every node below the root
+  double path_bias = 0.5;              ///< restriction sampling: probability of sampling the base path
+  double path_radius = 0.1;            ///< ... then uniform in this box around the path point
+  double perturbation_radius = 0.05;   ///< ... else a base-tree vertex perturbed by this much
+  int side_step_branching = 2;         ///< sequential section search: side steps per failure
+  int side_step_depth = 5;             ///< ... and how deep they recurse
+  int side_step_fiber_tries = 10;      ///< fiber samples per side step
+  int max_permutations = 10;           ///< parallel section search: robot orders tried
+};
+
+/// The defaults the optional settings fall back to when neither caller nor scenario sets them.
+namespace defaults {
+inline constexpr double kRangeShareOfExtent = 0.2;
+inline constexpr double kGoalBias = 0.05;
+inline constexpr GoalMode kGoalMode = GoalMode::TopDown;
+inline constexpr scheduler::Selector kSelector = scheduler::Selector::Exponential;
+inline constexpr bool kSectionSearch = true;
+}  // namespace defaults
+
+struct NodeStats {
+  std::string name;
+  int dimension = 0;
+  std::uint64_t vertices = 0;
+  std::uint64_t iterations = 0;
+  double first_solution_s = -1.0;  ///< -1: not solved
+};
+
+struct Result {
+  std::string planner;
+  Status status = Status::Timeout;
+  /// Root states (storage layout), start first. Unsolved (Approximate, VertexLimit, MemoryLimit):
+  /// the path to the vertex nearest the goal, when it is nearer than the start; else empty.
+  std::vector<std::vector<double>> path;
+  double time_s = 0.0;
+  std::uint64_t iterations = 0;
+  std::uint64_t vertices = 0;
+  std::uint64_t collision_checks = 0;
+  double goal_distance = 0.0;  ///< distance of the path's end to the goal (approximate results)
+  std::uint64_t tree_bytes = 0;  ///< bytes the trees held at the end (the figure max_memory_mb bounds)
+  // The settings the solve ran with, once resolved (caller, then scenario, then default).
+  double range = 0.0;
+  double goal_bias = 0.0;
+  GoalMode goal_mode = defaults::kGoalMode;
+  scheduler::Selector selector = defaults::kSelector;
+  bool section_search = defaults::kSectionSearch;
+  double margin_scale = 0.0;  ///< safety margin used: 1 full, 0.5 or 0.25 shrunk, 0 none
+  std::vector<NodeStats> nodes;
+  std::string message;  ///< why the input was invalid, or what went wrong inside
+
+  bool solved() const { return status == Status::Exact; }
+};
+
+// One vocabulary for names, shared by the CLI, the scenario loader and the result files.
+const char* toString(Status status);
+const char* toString(PlannerKind planner);
+const char* toString(TreeChoice tree);
+const char* toString(GoalMode mode);
+const char* toString(scheduler::Selector selector);
+/// Parses "fibration-rrt", "rrt", "ompl-rrt", ... (plannerNames()); std::nullopt for anything else.
+std::optional<PlannerKind> parsePlanner(const std::string& name);
+std::vector<std::string> plannerNames();
+std::optional<TreeChoice> parseTreeChoice(const std::string& name);
+std::optional<GoalMode> parseGoalMode(const std::string& name);
+/// "exponential", "uniform", "last-node" (the original's "last_level" too).
+std::optional<scheduler::Selector> parseSelector(const std::string& name);
+
+}  // namespace fibtree::engine

@@ -1,0 +1,40 @@
+#include "outcome.hpp"
+
+#include <algorithm>
+
+#include "fibtree/engine/planner.hpp"
+
+namespace fibtree::engine {
+
+Status statusOnStop(scheduler::StopReason reason) {
+  switch (reason) {
+    case scheduler::StopReason::Cancelled: return Status::Cancelled;
+    case scheduler::StopReason::VertexLimit: return Status::VertexLimit;
+    case scheduler::StopReason::MemoryLimit: return Status::MemoryLimit;
+    default: return Status::Timeout;
+  }
+}
+
+namespace detail {
+
+void finishUnsolved(scheduler::StopReason reason, std::vector<std::vector<double>> path, double path_goal_distance,
+                    double start_goal_distance, Result& result) {
+  result.status = statusOnStop(reason);
+  result.goal_distance = path.empty() ? start_goal_distance : path_goal_distance;
+  if (path.size() < 2 || !(path_goal_distance < start_goal_distance)) return;
+  if (result.status == Status::Timeout) result.status = Status::Approximate;
+  if (result.status != Status::Cancelled) result.path = std::move(path);
+}
+
+void finishUnsolved(const NodePlanner& root, const Problem& problem, scheduler::StopReason reason, Result& result) {
+  finishUnsolved(reason, root.vertices() < 2 ? std::vector<std::vector<double>>{} : root.path(),
+                 root.pathGoalDistance(), root.setup().goal->distance(problem.start.data()), result);
+}
+
+std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings) {
+  if (!settings.max_memory_mb) return nullptr;
+  return std::make_shared<MemoryBudget>(static_cast<std::size_t>(std::min(*settings.max_memory_mb, 1e12) * (1 << 20)));
+}
+
+}  // namespace detail
+}  // namespace fibtree::engine

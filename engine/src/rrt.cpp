@@ -1,0 +1,40 @@
+#include "rrt.hpp"
+
+#include "node_planner.hpp"
+#include "outcome.hpp"
+
+namespace fibtree::engine::detail {
+
+void runRrt(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
+            std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop, Result& result) {
+  NodeSetup setup;
+  setup.motion = motion;
+  setup.start = problem.start;
+  setup.goal = std::make_shared<BallGoal>(motion->checker().space(), problem.goal, problem.goal_threshold);
+  setup.range = resolved.range;
+  setup.goal_bias = resolved.goal_bias;
+  setup.max_vertices = settings.max_vertices;
+  setup.budget = makeBudget(settings);
+  NodePlanner node(std::move(setup));
+
+  spaces::Rng rng(spaces::streamSeed(settings.seed, 0, 0));
+  collision::CollisionContext ctx;
+  ctx.interrupt = interruptOn(stop);
+  ExtendScratch scratch;
+  scratch.fit(node.space().storageSize());
+  while (!node.solved() && !stop.stopRequested()) node.expand(settings.iterations_per_quantum, rng, ctx, scratch, stop);
+
+  result.collision_checks = ctx.state_checks;
+  result.iterations = node.iterations();
+  result.vertices = node.vertices();
+  result.tree_bytes = node.treeBytes();
+  if (node.solved()) {
+    result.status = Status::Exact;
+    result.path = node.path();
+    result.goal_distance = node.pathGoalDistance();
+  } else {
+    finishUnsolved(node, problem, stop.reason(), result);
+  }
+}
+
+}  // namespace fibtree::engine::detail
