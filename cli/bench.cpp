@@ -38,6 +38,7 @@
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "output_error.hpp"
 #include "run_table.hpp"
 
 namespace fibtree::cli {
@@ -290,14 +291,14 @@ RunRow runIsolated(const Entry& e, const PlannerChoice& p, const Job& job, doubl
 constexpr const char* kStatusNames[] = {"Unknown status", "Invalid start", "Invalid goal", "Unrecognized goal type",
                                         "Timeout",        "Approximate solution", "Exact solution", "Crash",
                                         "Abort",          "Vertex limit",  "Invalid input",
-                                        "Memory limit"};
+                                        "Memory limit",   "Internal error"};
 
 int omplStatusIndex(const RunRow& r) {
   if (r.outcome == "crash" || r.outcome == "exception") return 7;
   if (r.outcome == "killed") return 8;
   static const std::map<std::string, int> by_status = {{"exact", 6},        {"approximate", 5},  {"timeout", 4},
                                                        {"cancelled", 8},    {"vertex-limit", 9}, {"invalid-input", 10},
-                                                       {"memory-limit", 11}};
+                                                       {"memory-limit", 11}, {"internal-error", 12}};
   const auto it = by_status.find(r.status);
   return it == by_status.end() ? 0 : it->second;
 }
@@ -426,9 +427,9 @@ void writeOmplLog(const Entry& e, const BenchOptions& o, const std::string& note
     s << ".\n";
   }
   std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write the benchmark log");
+  if (!out) throw OutputError(path + ": cannot write the benchmark log");
   out << s.str();
-  if (!out.flush()) throw std::runtime_error(path + ": cannot write the benchmark log");
+  if (!out.flush()) throw OutputError(path + ": cannot write the benchmark log");
 }
 
 // ---- progress on stderr --------------------------------------------------------------------------
@@ -668,11 +669,11 @@ int runBench(const BenchOptions& options) {
 
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) throw std::runtime_error(options.out_dir + ": cannot create the output folder: " + ec.message());
+  if (ec) throw OutputError(options.out_dir + ": cannot create the output folder: " + ec.message());
   const std::filesystem::path out_dir(options.out_dir);
   const std::string csv_path = (out_dir / "runs.csv").string();
   std::ofstream csv(csv_path);
-  if (!csv) throw std::runtime_error(csv_path + ": cannot write the run table");
+  if (!csv) throw OutputError(csv_path + ": cannot write the run table");
   writeRunHeader(csv);
   const std::string note = limitsNote(options, jobs.size(), mine.size());
 
@@ -705,7 +706,7 @@ int runBench(const BenchOptions& options) {
     }
     for (std::size_t r = first_row; r < rows.size(); ++r) by_planner[jobs[rows[r].job].planner].push_back(&rows[r]);
     progress.endScenario();
-    if (!csv) throw std::runtime_error(csv_path + ": cannot write the run table");
+    if (!csv) throw OutputError(csv_path + ": cannot write the run table");
     writeOmplLog(entry, options, note, by_planner, started, secondsSince(t0), (out_dir / (entry.key + ".log")).string());
   }
   writeSummary(rows, note, options.out_dir);
@@ -746,12 +747,12 @@ int runGraph(const GraphOptions& options) {
            " runs (a shard missing or unfinished?).\n";
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
-  if (ec) throw std::runtime_error(options.out_dir + ": cannot create the output folder: " + ec.message());
+  if (ec) throw OutputError(options.out_dir + ": cannot create the output folder: " + ec.message());
   const std::string csv_path = (std::filesystem::path(options.out_dir) / "runs.csv").string();
   std::ofstream csv(csv_path);
   writeRunHeader(csv);
   for (const RunRow& r : rows) writeRun(csv, r);
-  if (!csv.flush()) throw std::runtime_error(csv_path + ": cannot write the run table");
+  if (!csv.flush()) throw OutputError(csv_path + ": cannot write the run table");
   writeSummary(rows, note, options.out_dir);
   if (!note.empty()) std::cerr << "fibtree: graph: " << note;
   std::printf("%s%s", note.c_str(), summaryTable(rows).c_str());

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "output_error.hpp"
 #include "stats.hpp"
 #include "success_graph.hpp"
 
@@ -247,7 +248,7 @@ void writeSummary(const std::vector<RunRow>& rows, const std::string& note, cons
   {
     std::ofstream f(out / "summary.txt");
     f << note << summaryTable(rows);
-    if (!f.flush()) throw std::runtime_error((out / "summary.txt").string() + ": cannot write the summary");
+    if (!f.flush()) throw OutputError((out / "summary.txt").string() + ": cannot write the summary");
   }
   for (const Group& g : grouped(rows)) {
     std::vector<SuccessCurve> curves;

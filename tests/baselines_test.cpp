@@ -201,5 +201,7 @@ TEST(Baselines, FmtRunsIn32Dimensions) {
   EXPECT_NE(r.status, Status::InvalidInput) << r.message;
   EXPECT_GT(r.vertices, 1u) << "FMT* drew its samples";
   EXPECT_GT(r.collision_checks, r.vertices) << "and connected some of them";
-  if (r.status == Status::Exact) EXPECT_TRUE(fibtree::engine::checkPath(problem, r.path).valid);
+  if (r.status == Status::Exact) {
+    EXPECT_TRUE(fibtree::engine::checkPath(problem, r.path).valid);
+  }
 }

@@ -12,7 +12,9 @@
 #include "fibtree/collision/world.hpp"
 #include "fibtree/engine/nearest.hpp"
 #include "fibtree/engine/tree_store.hpp"
+#include "fibtree/engine/planner.hpp"
 #include "node_planner.hpp"
+#include "outcome.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -92,7 +94,8 @@ class TupleSet {
 
 }  // namespace
 
-void runDrrt(const Problem& problem, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result) {
+void runDrrt(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
+             scheduler::StopToken& stop, Result& result) {
   const auto t0 = Clock::now();
   FibrationTree tree;
   try {
@@ -115,7 +118,7 @@ void runDrrt(const Problem& problem, const PlannerSettings& settings, scheduler:
   roadmaps.reserve(m);
   for (std::size_t j = 0; j < m; ++j) {
     const FibrationNode& node = tree.node(robots[j]);
-    auto motion = std::make_shared<collision::MotionValidator>(nodeChecker(problem, node, settings),
+    auto motion = std::make_shared<collision::MotionValidator>(nodeChecker(problem, node, settings, resolved.margin_scale),
                                                                settings.motion_resolution_fraction);
     const auto until = std::min(stop.deadline(), Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                                      std::chrono::duration<double>(settings.drrt_roadmap_time_s)));
@@ -130,7 +133,8 @@ void runDrrt(const Problem& problem, const PlannerSettings& settings, scheduler:
     stats.vertices = roadmap.size();
     result.nodes.push_back(stats);
     if (stop.stopRequested()) {
-      result.status = statusOnStop(stop.reason());
+      const double d = space.distance(problem.start.data(), problem.goal.data());
+      finishUnsolved(stop.reason(), {}, d, d, result);
       return;
     }
     if (!roadmap.connects(0, 1)) {
@@ -148,13 +152,14 @@ void runDrrt(const Problem& problem, const PlannerSettings& settings, scheduler:
   std::vector<collision::RobotPlacement> placements;
   for (std::size_t r = 0; r < tree.node(0).robots.size(); ++r)
     placements.push_back({tree.node(0).robots[r].model, tree.node(0).state_offsets[r]});
-  if (settings.safety_margin && settings.margin_scale > 0.0)
+  if (resolved.margin_scale > 0.0)
     placements = collision::inflateForResolution(space, placements, settings.motion_resolution_fraction,
-                                                 settings.margin_scale);
+                                                 resolved.margin_scale);
   const collision::MotionValidator pairs(
       std::make_shared<collision::ValidityChecker>(space, std::make_shared<collision::World>(), placements, true),
       settings.motion_resolution_fraction);
-  const collision::MotionValidator full(nodeChecker(problem, tree.node(0), settings), settings.motion_resolution_fraction);
+  const collision::MotionValidator full(nodeChecker(problem, tree.node(0), settings, resolved.margin_scale),
+                                        settings.motion_resolution_fraction);
   collision::CollisionContext ctx;
   ctx.interrupt = interruptOn(stop);
 
@@ -219,8 +224,7 @@ void runDrrt(const Problem& problem, const PlannerSettings& settings, scheduler:
   result.collision_checks += ctx.state_checks;
   const double start_distance = space.distance(problem.start.data(), problem.goal.data());
   if (reached == kNoVertex) {
-    result.status = statusOnStop(stop.reason());
-    result.goal_distance = start_distance;
+    finishUnsolved(stop.reason(), {}, start_distance, start_distance, result);
     return;
   }
   for (VertexId v = reached; v != kNoVertex; v = store.parent(v)) result.path.emplace_back(store.state(v), store.state(v) + n);

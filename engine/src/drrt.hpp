@@ -4,8 +4,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "fibtree/engine/planner.hpp"
+#include "fibtree/engine/problem.hpp"
+#include "fibtree/engine/settings.hpp"
+#include "fibtree/scheduler/stop_token.hpp"
 #include "ompl_bridge.hpp"
+#include "solve_context.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -14,7 +17,8 @@ namespace fibtree::engine::detail {
 /// limit), then discrete-RRT coordination over their tensor product with robot-robot checks. A
 /// tree that is not a root with leaf children covering it is bad input; a roadmap that does not
 /// join its robot's start and goal ends the solve unsolved (message "roadmap-failure: ...").
-void runDrrt(const Problem& problem, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result);
+void runDrrt(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
+             scheduler::StopToken& stop, Result& result);
 
 /// The direction oracle for one robot at roadmap vertex `at`: the neighbour whose direction from
 /// `at` is closest to that of `target` under the authors' pseudo-angle, computed with `space`'s

@@ -35,11 +35,13 @@
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include "fibration_rrt.hpp"
 #include "fibtree/engine/ompl_bridge.hpp"
 #include "fibtree/spaces/rng.hpp"
 #include "node_planner.hpp"
+#include "outcome.hpp"
 
 namespace fibtree::engine {
 namespace {
@@ -375,18 +377,6 @@ ob::SpaceInformationPtr makeOmplSpaceInformation(const Problem& problem,
 
 namespace detail {
 
-bool isOmplPlanner(PlannerKind kind) {
-  switch (kind) {
-    case PlannerKind::OmplRrt:
-    case PlannerKind::OmplPrrt:
-    case PlannerKind::OmplEst:
-    case PlannerKind::OmplFmt:
-    case PlannerKind::OmplLbtrrt:
-    case PlannerKind::OmplQrrt: return true;
-    default: return false;
-  }
-}
-
 namespace {
 
 // OMPL logs every solve at INFO level; warnings and errors still get through. Global, so once.
@@ -451,9 +441,10 @@ ob::State* makeState(const ob::SpaceInformationPtr& si, const std::vector<double
 
 }  // namespace
 
-void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, double range, double goal_bias,
+void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
                    std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop,
                    Result& result) {
+  const double range = resolved.range, goal_bias = resolved.goal_bias;
   quietOmpl();
   const PlannerKind kind = settings.planner;
   const std::string label = omplLabel(kind);
@@ -520,7 +511,7 @@ void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, doub
         const std::vector<int> chain = qrrtChain(tree);
         for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
           const FibrationNode& node = tree.node(chain[k]);
-          auto level_motion = std::make_shared<collision::MotionValidator>(nodeChecker(problem, node, settings),
+          auto level_motion = std::make_shared<collision::MotionValidator>(nodeChecker(problem, node, settings, resolved.margin_scale),
                                                                            settings.motion_resolution_fraction);
           auto [level_si, level_bridge] =
               build(node.space, level_motion, spaces::streamSeed(settings.seed, kLevelStream, k), &stop);
@@ -608,26 +599,19 @@ void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, doub
       result.message = label + " returned a path whose segment " + std::to_string(bad_segment) +
                        " is in collision (its goal edge is never checked): not counted as a solution";
     }
-    // As planner.cpp's finishUnsolved: approximate only after a timeout (a bound keeps its status
-    // and the path) and only if the tree got closer than the start; goal_distance is the tree's
-    // best either way (RRT's approximate path never ends at the start, so the start is compared
-    // separately).
-    result.status = statusOnStop(stop.reason());
+    // RRT's approximate path never ends at the start, so the start is compared separately.
+    std::vector<std::vector<double>> path;
+    if (pdef->hasApproximateSolution() && !pdef->hasExactSolution()) path = toPath(pdef->getSolutionPath(), n);
     const double start_distance = space.distance(problem.start.data(), problem.goal.data());
-    result.goal_distance = start_distance;
-    if (pdef->hasApproximateSolution() && !pdef->hasExactSolution()) {
-      auto path = toPath(pdef->getSolutionPath(), n);
-      const double d = path.empty() ? start_distance : space.distance(path.back().data(), problem.goal.data());
-      if (d < start_distance) {
-        result.goal_distance = d;
-        if (result.status == Status::Timeout) result.status = Status::Approximate;
-        if (result.status != Status::Cancelled) result.path = std::move(path);
-      }
-    }
+    const double path_distance = path.empty() ? start_distance : space.distance(path.back().data(), problem.goal.data());
+    finishUnsolved(stop.reason(), std::move(path), path_distance, start_distance, result);
   } catch (const TreeError& e) {
     result.status = Status::InvalidInput;
     result.message = label + ": fibration tree: " + e.what();
-  } catch (const std::exception& e) {  // ompl::Exception is a std::runtime_error
+  } catch (const std::invalid_argument& e) {  // a tree or setting this planner cannot take
+    result.status = Status::InvalidInput;
+    result.message = label + ": " + e.what();
+  } catch (const ompl::Exception& e) {  // OMPL refusing the problem; anything else is a bug (solve())
     result.status = Status::InvalidInput;
     result.message = label + ": " + e.what();
   }

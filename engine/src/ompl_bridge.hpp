@@ -5,20 +5,20 @@
 #include <vector>
 
 #include "fibtree/collision/checker.hpp"
-#include "fibtree/engine/planner.hpp"
+#include "fibtree/engine/problem.hpp"
+#include "fibtree/engine/settings.hpp"
+#include "fibtree/scheduler/stop_token.hpp"
+#include "solve_context.hpp"
 
 namespace fibtree::engine::detail {
 
-/// The kinds solveWithOmpl runs: ompl-rrt, ompl-prrt, ompl-est, ompl-fmt, ompl-lbtrrt, ompl-qrrt.
-bool isOmplPlanner(PlannerKind kind);
-
-/// Runs OMPL's planner `settings.planner` on the problem with the same validity checker, metric,
+/// Runs OMPL's planner `settings.planner` (ompl-rrt, -prrt, -est, -fmt, -lbtrrt, -qrrt) on the problem with the same validity checker, metric,
 /// motion resolution, range and goal bias as fibtree's planners; fills `result` (status, path,
 /// counts). Every collision context it creates polls `stop`, so long motion checks end with it.
 /// ompl-qrrt plans over the levels of the prioritization chain `settings.tree` names (the
 /// scenario's chain, else fibtree's prioritization tree) and refuses a chain OMPL 1.5.2 cannot
 /// express (a level that is not a storage prefix of its parent, or a rotation in a fiber).
-void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, double range, double goal_bias,
+void solveWithOmpl(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
                    std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop,
                    Result& result);
 
