@@ -183,10 +183,14 @@ std::vector<RunRow> readRuns(const std::string& path) {
   std::vector<RunRow> rows;
   for (int n = 2; std::getline(in, line); ++n) {
     if (line.empty()) continue;
+    // A quoted field may hold newlines: a record ends where its quotes balance.
+    const int first = n;
+    std::string more;
+    while (std::count(line.begin(), line.end(), '"') % 2 != 0 && std::getline(in, more)) line += "\n" + more, ++n;
     try {
       rows.push_back(parseRun(line));
     } catch (const std::exception& e) {
-      throw std::runtime_error(path + ": line " + std::to_string(n) + ": " + e.what());
+      throw std::runtime_error(path + ": line " + std::to_string(first) + ": " + e.what());
     }
   }
   return rows;

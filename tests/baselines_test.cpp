@@ -186,9 +186,14 @@ TEST(Baselines, DrrtOracleMatchesBruteForceOnHandBuiltRoadmaps) {
   EXPECT_EQ(fibtree::engine::detail::drrtOracle(space, lone, 0, target), 0u);
 }
 
-TEST(Baselines, QrrtSolvesMultiDisksPrioritization) {
-  const Problem problem = fibtree::scenarios::loadFile(fibtree::scenarios::resolve("multi-disks-prioritization"));
-  const Result r = fibtree::engine::solve(problem, settingsFor(PlannerKind::OmplQrrt, fibtree::testing::testSeed(1), 60.0));
+TEST(Baselines, QrrtSolvesAThreeLevelChain) {
+  // disks-on-square over fibtree's prioritization tree: 2-D, 4-D and 6-D levels, each the first
+  // coordinates of its parent. (On multi-disks-prioritization 1.5.2's QRRT solves 2 of 10 runs in
+  // 6 s, docs/BENCHMARKS.md: too unreliable for a test.)
+  const Problem problem = fibtree::scenarios::loadFile(fibtree::scenarios::resolve("disks-on-square"));
+  PlannerSettings s = settingsFor(PlannerKind::OmplQrrt, fibtree::testing::testSeed(1), 60.0);
+  s.tree = fibtree::engine::TreeChoice::Prioritization;
+  const Result r = fibtree::engine::solve(problem, s);
   ASSERT_EQ(r.status, Status::Exact) << r.message;
   EXPECT_TRUE(fibtree::engine::checkPath(problem, r.path).valid);
 }

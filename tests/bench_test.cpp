@@ -204,6 +204,19 @@ TEST(BenchStats, RunRowsSurviveTheirCsvRoundTrip) {
   EXPECT_EQ(back.path_length, r.path_length);
   EXPECT_TRUE(back.solved());
   EXPECT_THROW(cli::parseRun("1,2,3"), std::invalid_argument);
+
+  // Through a file: the quoted newline does not split the record.
+  const fs::path file = fs::temp_directory_path() / ("fibtree-runs-" + std::to_string(getpid()) + ".csv");
+  {
+    std::ofstream out(file);
+    cli::writeRunHeader(out);
+    cli::writeRun(out, r);
+    cli::writeRun(out, r);
+  }
+  const auto rows = cli::readRuns(file.string());
+  fs::remove(file);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].message, r.message);
 }
 
 TEST_F(BenchTest, ACrashingRunIsAFailureAndTheCampaignGoesOn) {
