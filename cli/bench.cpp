@@ -27,7 +27,9 @@
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "report.hpp"
 #include "success_graph.hpp"
+#include "view.hpp"
 
 namespace fibtree::cli {
 
@@ -413,6 +415,32 @@ int badInput(const std::string& message) {
   return kExitBadInput;
 }
 
+// The run a viewer shows for a planner: solved with the shortest path, else nearest the goal.
+bool betterRun(const engine::Result& a, const engine::Result& b, const engine::Problem& problem) {
+  auto length = [&](const engine::Result& r) {
+    double sum = 0.0;
+    for (std::size_t i = 1; i < r.path.size(); ++i) sum += problem.space.distance(r.path[i - 1].data(), r.path[i].data());
+    return sum;
+  };
+  if (a.solved() != b.solved()) return a.solved();
+  if (a.path.empty() != b.path.empty()) return !a.path.empty();
+  return a.solved() ? length(a) < length(b) : a.goal_distance < b.goal_distance;
+}
+
+void writeBestViews(const Scenario& sc, const std::vector<Config>& configs, const std::vector<engine::Result>& best,
+                    const std::vector<std::uint64_t>& best_seed, const std::filesystem::path& out_dir) {
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    if (best[c].path.empty()) continue;
+    std::string name = configs[c].log_name.substr(std::string("geometric_").size());
+    std::replace(name.begin(), name.end(), ':', '_');
+    const std::string file = (out_dir / (sc.key + "-" + name + "-view.html")).string();
+    RunInfo info{sc.problem.source, best_seed[c], configs[c].threads, engine::toString(configs[c].tree)};
+    ViewOptions view;
+    view.result_file = "best run of " + configs[c].label;
+    writeViewPage(sc.problem, resultToJson(sc.problem, best[c], info), view, file);
+  }
+}
+
 }  // namespace
 
 int runBench(const BenchOptions& options) {
@@ -475,6 +503,8 @@ int runBench(const BenchOptions& options) {
     const auto started = std::chrono::system_clock::now();
     const auto t0 = Clock::now();
     std::vector<std::vector<RunRecord>> runs(configs.size());
+    std::vector<engine::Result> best(configs.size());
+    std::vector<std::uint64_t> best_seed(configs.size(), 0);
     progress.beginScenario(sc.key, configs.size() * static_cast<std::size_t>(options.runs));
     // Run k of every configuration before run k + 1 of any: drift in machine load then hits all alike.
     for (int k = 0; k < options.runs; ++k) {
@@ -493,6 +523,10 @@ int runBench(const BenchOptions& options) {
           return badInput(sc.problem.source + ": " + result.message);
         }
         runs[c].push_back(record(sc.problem, result, k, settings.seed, settings.motion_resolution_fraction));
+        if (options.view && (k == 0 || betterRun(result, best[c], sc.problem))) {
+          best[c] = result;
+          best_seed[c] = settings.seed;
+        }
         writeCsvRow(csv, sc.key, configs[c], runs[c].back());
         progress.finished(result.solved());
       }
@@ -514,6 +548,7 @@ int runBench(const BenchOptions& options) {
     graph.title = sc.key + ": success over time (" + std::to_string(options.runs) + " runs per planner)";
     graph.max_time_s = options.time_limit_s;
     writeSuccessGraph(curves, graph, (out_dir / (sc.key + "-success.svg")).string());
+    if (options.view) writeBestViews(sc, configs, best, best_seed, out_dir);
     printTable(sc, options, configs, runs, duration);
   }
   return 0;

@@ -17,6 +17,7 @@ struct BenchOptions {
   std::string out_dir = "bench-results";
   std::string data_dir;
   bool progress = true;
+  bool view = false;  ///< also write DIR/<scenario>-<planner>-view.html: each planner's best run in 3-D
 };
 
 /// Returns the process exit code (0 ok, 2 bad input).

@@ -1,4 +1,4 @@
-// fibtree: the command-line front end (solve, list, tree, check, render, bench).
+// fibtree: the command-line front end (solve, list, tree, check, render, view, bench).
 // Exit codes: 0 solved / valid, 1 not solved / invalid path, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <sched.h>
@@ -21,6 +21,7 @@
 #include "fibtree/scenarios/loader.hpp"
 #include "report.hpp"
 #include "svg.hpp"
+#include "view.hpp"
 
 namespace {
 
@@ -60,6 +61,7 @@ struct SolveOptions {
   bool deterministic = false;
   std::optional<std::size_t> max_vertices;
   std::optional<double> max_memory_mb;
+  std::size_t save_trees = 0;
   bool quiet = false;
 };
 
@@ -119,6 +121,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.deterministic = o.deterministic;
   if (o.max_vertices) settings.max_vertices = *o.max_vertices;
   settings.max_memory_mb = o.max_memory_mb;
+  settings.keep_search_tree_vertices = o.save_trees;
   settings.section_search_set = o.no_section_search;
   settings.goal_mode_set = o.goal_mode_given;
   settings.selector_set = o.selector_given;
@@ -130,7 +133,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
                                     std::min(o.time_limit_s, 1e9) * (1.0 - kOutputShare))));
   const engine::Result result = engine::solve(problem, settings, &stop);
   if (result.status == engine::Status::InvalidInput) return badInput(problem.source + ": " + result.message);
-  const nlohmann::json json = cli::resultToJson(problem, result, {o.scenario, o.seed, o.threads});
+  const nlohmann::json json = cli::resultToJson(problem, result, {o.scenario, o.seed, o.threads, o.tree});
   if (!o.output.empty()) cli::writeJson(json, o.output);
   if (!o.svg.empty()) cli::writeSceneSvg(problem, result, o.svg);
   if (!o.quiet) {
@@ -179,29 +182,10 @@ int runList() {
 
 // The `path` of a result file as root states; returns an exit code (0 when it could be read).
 int readResultPath(const std::string& result_file, const engine::Problem& problem, std::vector<std::vector<double>>& states) {
-  std::ifstream in(result_file);
-  if (!in) return badInput(result_file + ": (file): cannot open the result file");
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    return badInput(result_file + ": (document): not valid JSON: " + e.what());
-  }
-  if (!j.is_object() || !j.contains("path") || !j["path"].is_array())
-    return badInput(result_file + ": path: missing or not a list of configurations");
-  for (std::size_t i = 0; i < j["path"].size(); ++i) {
-    const auto& c = j["path"][i];
-    const std::string field = "path[" + std::to_string(i) + "]";
-    if (!c.is_array()) return badInput(result_file + ": " + field + ": expected a list of numbers");
-    std::vector<double> config;
-    for (const auto& v : c) {
-      if (!v.is_number()) return badInput(result_file + ": " + field + ": expected a list of numbers");
-      config.push_back(v.get<double>());
-    }
-    if (static_cast<int>(config.size()) != problem.space.dof())
-      return badInput(result_file + ": " + field + ": has " + std::to_string(config.size()) + " values, the scenario has " +
-                      std::to_string(problem.space.dof()) + " DoF");
-    states.push_back(problem.space.fromConfig(config));
+    states = cli::resultPath(cli::readResultFile(result_file), problem, result_file);
+  } catch (const cli::InputError& e) {
+    return badInput(e.what());
   }
   return 0;
 }
@@ -221,6 +205,19 @@ int runRender(const std::string& scenario, const std::string& result_file, const
   const auto files = cli::writeRenderFrames(problem, result, out_dir, frames);
   std::printf("wrote %s/scene.svg and %zu frames (%s ... %s)\n", out_dir.c_str(), files.size(), files.front().c_str(),
               files.back().c_str());
+  return 0;
+}
+
+int runView(const std::string& scenario, const std::string& result_file, const std::string& out, const cli::ViewOptions& options,
+            const std::string& data_dir) {
+  const engine::Problem problem = loadScenario(scenario, data_dir);
+  const cli::ViewSummary summary = cli::writeViewPage(problem, cli::readResultFile(result_file), options, out);
+  std::printf("wrote %s (%.1f MB: %d links, %d meshes, %d frames", out.c_str(), summary.bytes / 1048576.0, summary.links,
+              summary.meshes, summary.frames);
+  if (options.search_trees)
+    std::printf(", search trees: %zu of %zu points%s", summary.tree_vertices_shown, summary.tree_vertices_total,
+                summary.capped ? ", thinned to fit" : "");
+  std::printf(")\n");
   return 0;
 }
 
@@ -290,6 +287,9 @@ int main(int argc, char** argv) {
       ->check(numberAtLeast(0, false));
   solve_cmd->add_flag("--deterministic", solve.deterministic,
                       "Bit-identical results for a seed at any thread count (fibration-rrt)");
+  solve_cmd->add_option("--save-trees", solve.save_trees,
+                        "Keep up to N vertices of each search tree in the result (for fibtree view --tree)")
+      ->check(numberAtLeast(1, true));
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
@@ -319,6 +319,20 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--frames", render_frames, "Number of frames (default 24)")->check(numberAtLeast(1, true));
   render_cmd->add_option("--data-dir", render_data_dir, "Folder that scenario file names resolve against");
 
+  std::string view_scenario, view_result, view_out = "view.html", view_data_dir;
+  cli::ViewOptions view;
+  double view_max_mb = 20;
+  auto* view_cmd = app.add_subcommand("view", "Write one self-contained HTML page that plays a result in 3-D");
+  view_cmd->add_option("scenario", view_scenario, "Built-in scenario name or YAML file")->required();
+  view_cmd->add_option("result", view_result, "Result JSON of fibtree solve")->required();
+  view_cmd->add_option("--out", view_out, "Output page (default view.html)");
+  view_cmd->add_option("--frames", view.frames, "Poses along the path, evenly spaced by length (default 240)")
+      ->check(numberAtLeast(2, true));
+  view_cmd->add_flag("--tree", view.search_trees, "Draw the search trees the result carries (solve --save-trees)");
+  view_cmd->add_option("--max-mb", view_max_mb, "Size the search trees are thinned to fit (default 20 MB)")
+      ->check(numberAtLeast(1, true));
+  view_cmd->add_option("--data-dir", view_data_dir, "Folder that scenario file names resolve against");
+
   cli::BenchOptions bench;
   std::string bench_planners, bench_threads;
   auto* bench_cmd = app.add_subcommand("bench", "Benchmark planners on scenarios");
@@ -330,6 +344,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--seed", bench.seed, "Seed of the first run");
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_option("--data-dir", bench.data_dir, "Folder that scenario file names resolve against");
+  bench_cmd->add_flag("--view", bench.view, "Also write a 3-D page per scenario for each planner's best run");
 
   try {
     app.parse(argc, argv);
@@ -359,6 +374,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*render_cmd) return runRender(render_scenario, render_result, render_out, render_frames, render_data_dir);
+    if (*view_cmd) {
+      view.result_file = view_result;
+      view.max_bytes = static_cast<std::size_t>(std::min(view_max_mb, 1e6) * (1 << 20));
+      return runView(view_scenario, view_result, view_out, view, view_data_dir);
+    }
     if (*check_cmd) return runCheck(check_scenario, check_result, check_resolution, check_data_dir);
     if (*bench_cmd) {
       auto split = [](const std::string& s) {
@@ -390,6 +410,8 @@ int main(int argc, char** argv) {
       return cli::runBench(bench);
     }
   } catch (const scenarios::ScenarioError& e) {
+    return badInput(e.what());
+  } catch (const cli::InputError& e) {
     return badInput(e.what());
   } catch (const std::exception& e) {
     std::cerr << "fibtree: error: " << e.what() << "\n";

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "report.hpp"
 #include "success_graph.hpp"
 
 namespace fibtree::cli {
@@ -576,22 +577,13 @@ std::vector<std::string> writeRenderFrames(const engine::Problem& problem, const
   if (frames < 1) throw std::invalid_argument("--frames: must be >= 1");
   std::filesystem::create_directories(dir);
   const auto& path = result.path;
-  // Cumulative length along the path, so frames are evenly spaced in motion, not in states.
-  std::vector<double> at_state(path.size(), 0.0);
-  for (std::size_t i = 1; i < path.size(); ++i)
-    at_state[i] = at_state[i - 1] + problem.space.distance(path[i - 1].data(), path[i].data());
-  const double total = path.empty() ? 0.0 : at_state.back();
+  double total = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) total += problem.space.distance(path[i - 1].data(), path[i].data());
+  const std::vector<std::vector<double>> states = evenlySpacedStates(problem, path, frames);
   std::vector<std::string> files;
-  std::vector<double> q = path.empty() ? problem.start : path.front();
   for (int k = 0; k < frames; ++k) {
     const double s = frames == 1 ? 0.0 : total * k / (frames - 1);
-    if (path.size() >= 2) {
-      std::size_t i = 1;
-      while (i + 1 < path.size() && at_state[i] < s) ++i;
-      const double span = at_state[i] - at_state[i - 1];
-      const double t = span > 0 ? std::clamp((s - at_state[i - 1]) / span, 0.0, 1.0) : 1.0;
-      problem.space.interpolate(path[i - 1].data(), path[i].data(), t, q.data());
-    }
+    const std::vector<double>& q = states[static_cast<std::size_t>(k)];
     char name[32], caption[64];
     std::snprintf(name, sizeof name, "frame_%03d.svg", k);
     std::snprintf(caption, sizeof caption, "frame %d of %d, %.0f%% of the path", k + 1, frames,

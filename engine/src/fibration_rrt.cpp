@@ -241,6 +241,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     result.tree_bytes += planners[i]->treeBytes();
     result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
                             planners[i]->iterations(), first_solution_s[i].load()});
+    if (settings.keep_search_tree_vertices > 0)
+      result.search_trees.push_back(keepSearchTree(planners[i]->store(), i, settings.keep_search_tree_vertices));
   }
   const NodePlanner& root = *planners[0];
   if (root.solved()) {

@@ -214,5 +214,8 @@ struct PlannerSettings;
 void finishUnsolved(const NodePlanner& root, const Problem& problem, scheduler::StopReason reason, Result& result);
 /// The budget all trees of one solve share; null when settings.max_memory_mb is unset.
 std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings);
+struct SearchTree;
+/// Up to `max_vertices` vertices of `store` (every stride-th; a settled store: no adds running).
+SearchTree keepSearchTree(const TreeStore& store, int node, std::size_t max_vertices);
 
 }  // namespace fibtree::engine

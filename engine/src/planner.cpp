@@ -156,6 +156,29 @@ std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings) {
   return std::make_shared<MemoryBudget>(static_cast<std::size_t>(std::min(*settings.max_memory_mb, 1e12) * (1 << 20)));
 }
 
+SearchTree keepSearchTree(const TreeStore& store, int node, std::size_t max_vertices) {
+  SearchTree out;
+  out.node = node;
+  out.state_size = store.stateSize();
+  const std::size_t total = store.size();
+  out.total_vertices = total;
+  if (total == 0 || max_vertices == 0) return out;
+  const std::size_t stride = (total + max_vertices - 1) / max_vertices;
+  out.stride = stride;
+  const std::size_t kept = (total + stride - 1) / stride;
+  out.states.reserve(kept * static_cast<std::size_t>(out.state_size));
+  out.parents.reserve(kept);
+  for (std::size_t v = 0; v < total; v += stride) {
+    const double* state = store.state(static_cast<VertexId>(v));
+    out.states.insert(out.states.end(), state, state + out.state_size);
+    // Parents come before their children, so the walk up reaches a kept vertex or a root.
+    VertexId up = store.parent(static_cast<VertexId>(v));
+    while (up != kNoVertex && up % stride != 0) up = store.parent(up);
+    out.parents.push_back(up == kNoVertex ? -1 : static_cast<std::int64_t>(up / stride));
+  }
+  return out;
+}
+
 namespace {
 
 void runRrt(NodePlanner& node, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result) {
@@ -263,6 +286,8 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
     result.iterations = node.iterations();
     result.vertices = node.vertices();
     result.tree_bytes = node.treeBytes();
+    if (settings.keep_search_tree_vertices > 0)
+      result.search_trees.push_back(keepSearchTree(node.store(), 0, settings.keep_search_tree_vertices));
     if (node.solved()) {
       result.status = Status::Exact;
       result.path = node.path();

@@ -83,6 +83,11 @@ struct PlannerSettings {
   int max_permutations = 10;           ///< parallel section search: robot orders tried
   /// Set when the caller chose these explicitly: the scenario's planner_settings then yield.
   bool goal_mode_set = false, selector_set = false, section_search_set = false;
+
+  // Search-tree export (fibtree view --tree), as OMPL's getPlannerData hands back the graph a
+  // run built: per tree node, up to this many of its search tree's vertices, spread evenly over
+  // insertion order, are copied into Result::search_trees when the solve ends. 0: none.
+  std::size_t keep_search_tree_vertices = 0;
 };
 
 struct NodeStats {
@@ -91,6 +96,17 @@ struct NodeStats {
   std::uint64_t vertices = 0;
   std::uint64_t iterations = 0;
   double first_solution_s = -1.0;  ///< -1: not solved
+};
+
+/// One node's search tree as a solve left it (PlannerSettings::keep_search_tree_vertices).
+struct SearchTree {
+  int node = 0;                      ///< index in the fibration tree (0: the root)
+  int state_size = 0;                ///< doubles per state: the node space's storage layout
+  std::uint64_t total_vertices = 0;  ///< vertices the tree held; every stride-th of them is kept
+  std::uint64_t stride = 1;
+  std::vector<double> states;        ///< kept vertices, state_size doubles each, in insertion order
+  /// Per kept vertex: the kept vertex its edge runs to (its nearest kept ancestor), -1 at a root.
+  std::vector<std::int64_t> parents;
 };
 
 struct Result {
@@ -109,6 +125,7 @@ struct Result {
   double goal_bias = 0.0;
   std::vector<NodeStats> nodes;
   std::string message;  ///< why the input was invalid, if it was
+  std::vector<SearchTree> search_trees;  ///< see PlannerSettings::keep_search_tree_vertices
 
   bool solved() const { return status == Status::Exact; }
 };
