@@ -41,3 +41,9 @@ if(TARGET fibtree_soak)
 endif()
 fibtree_test(fuzz_regressions_test fuzz_regressions_test.cpp)
 target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
+# fibtree view pages in headless Chromium (WebGL on SwiftShader); screenshots in build/view-test/.
+fibtree_test(view_browser_test view_browser_test.cpp)
+target_compile_definitions(view_browser_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>"
+                           FIBTREE_VIEW_TEST_DIR="${CMAKE_BINARY_DIR}/view-test"
+                           FIBTREE_THREE_JS="${FIBTREE_THREE_DIR}/three.min.js")
+add_dependencies(view_browser_test fibtree)

@@ -1,0 +1,157 @@
+// `fibtree view` pages in a real headless browser: Chromium with WebGL on software rendering
+// (SwiftShader). Each page is opened with #probe, which makes it check its own drawing; the test
+// reads the status element back from the DOM and compares it with fibtree's own numbers.
+// Skips (with a message) only when no browser can be started; screenshots land in the build folder.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_run.hpp"
+#include "fibtree/scenarios/loader.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using fibtree::testing::CliRun;
+using fibtree::testing::runCli;
+
+std::string runShell(const std::string& command, int* exit_code = nullptr) {
+  std::string out;
+  FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  const int status = pclose(pipe);
+  if (exit_code) *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+// Headless Chromium, software WebGL: the flags the ecosystem notes verified on this kind of machine.
+std::string browserCommand(const std::string& profile) {
+  const char* chosen = std::getenv("FIBTREE_BROWSER");
+  std::string browser = chosen ? chosen : "chromium-headless-shell";
+  return browser + " --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --disable-quic --no-first-run"
+                   " --disable-background-networking --disable-component-update --disable-sync"
+                   " --window-size=1000,700 --user-data-dir=" + profile;
+}
+
+// The revision of the three.js the program inlines (read from the same Debian file).
+std::string installedThreeRevision() {
+  std::ifstream in(FIBTREE_THREE_JS);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string s = text.str();
+  return std::regex_search(s, m, std::regex("REVISION=\"([0-9]+)\"")) ? std::string("r").append(m[1].str()) : "";
+}
+
+std::map<std::string, std::string> statusAttributes(const std::string& dom) {
+  std::map<std::string, std::string> out;
+  std::smatch element;
+  if (!std::regex_search(dom, element, std::regex("<div id=\"fibtree-status\"([^>]*)>"))) return out;
+  const std::string attrs = element[1].str();
+  const std::regex attr("data-([a-z0-9-]+)=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(attrs.begin(), attrs.end(), attr); it != std::sregex_iterator(); ++it)
+    out[(*it)[1].str()] = (*it)[2].str();
+  return out;
+}
+
+class ViewInBrowser : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_dir_ = fs::path(FIBTREE_VIEW_TEST_DIR);
+    fs::create_directories(out_dir_);
+    const std::string profile = (out_dir_ / "profile-probe").string();
+    fs::remove_all(profile);
+    int code = -1;
+    const std::string dom = runShell(browserCommand(profile) + " --dump-dom 'data:text/html,<p id=ok>started</p>'", &code);
+    fs::remove_all(profile);
+    browser_ok_ = dom.find("started") != std::string::npos;
+    if (!browser_ok_) std::cerr << "browser check: exit " << code << ", output '" << dom.substr(0, 200) << "'\n";
+  }
+
+  // Solves (options give a quick, reproducible result), writes the page, opens it with #probe and
+  // checks what the page reports against the scenario.
+  void check(const std::string& scenario, const std::string& solve_options) {
+    if (!browser_ok_)
+      GTEST_SKIP() << "cannot start a headless browser (" << browserCommand("DIR")
+                   << "); install chromium-headless-shell (scripts/install-deps.sh) or set FIBTREE_BROWSER";
+    const std::string result = (out_dir_ / (scenario + ".json")).string();
+    const std::string page = (out_dir_ / (scenario + ".html")).string();
+    const std::string screenshot = (out_dir_ / (scenario + ".png")).string();
+    fs::remove(page);
+    fs::remove(screenshot);
+    const CliRun solved = runCli("solve " + scenario + " " + solve_options + " --threads 1 --output " + result + " --quiet");
+    ASSERT_TRUE(solved.exit_code == 0 || solved.exit_code == 1) << solved.output;
+    {
+      std::ifstream in(result);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      ASSERT_GE(j.at("path").size(), 2u) << "the planner left no path to play: " << j.dump().substr(0, 300);
+    }
+    const CliRun viewed = runCli("view " + scenario + " " + result + " --out " + page);
+    ASSERT_EQ(viewed.exit_code, 0) << viewed.output;
+    ASSERT_TRUE(fs::exists(page));
+
+    const std::string profile = (out_dir_ / ("profile-" + scenario)).string();
+    fs::remove_all(profile);
+    const std::string dom = runShell(browserCommand(profile) + " --virtual-time-budget=5000 --screenshot=" + screenshot +
+                                     std::string(" --dump-dom 'file://").append(fs::absolute(page).string()).append("#probe'"));
+    fs::remove_all(profile);
+    const auto status = statusAttributes(dom);
+    ASSERT_FALSE(status.empty()) << "no status element in the DOM:\n" << dom.substr(0, 2000);
+    ASSERT_EQ(status.at("ready"), "1") << "page error: " << (status.count("error") ? status.at("error") : "-");
+
+    const fibtree::engine::Problem problem = fibtree::scenarios::loadFile(fibtree::scenarios::resolve(scenario));
+    std::size_t links = 0;
+    for (const auto& r : problem.robots) links += r.model->links().size();
+    EXPECT_EQ(status.at("three"), installedThreeRevision());
+    EXPECT_EQ(status.at("links"), std::to_string(links));
+    EXPECT_EQ(status.at("robots"), std::to_string(problem.robots.size()));
+    EXPECT_EQ(status.at("frames"), "240");
+    EXPECT_EQ(status.at("frame-after-slider"), "239");
+
+    // Robot 0's first link where fibtree's forward kinematics put it at the start.
+    const auto& robot = problem.robots.front();
+    std::vector<Eigen::Isometry3d> poses(robot.model->links().size());
+    robot.model->linkPoses(problem.start.data() + robot.state_offset, poses.data());
+    std::stringstream shown(status.at("start-link0"));
+    for (int axis = 0; axis < 3; ++axis) {
+      double v = 0.0;
+      char comma = 0;
+      shown >> v;
+      if (axis < 2) shown >> comma;
+      EXPECT_NEAR(v, poses[0].translation()[axis], 2e-5) << "axis " << axis << " of " << status.at("start-link0");
+    }
+    // The pixel under that link shows robot 0 (id pass) and is not background in the picture.
+    EXPECT_EQ(status.at("start-id"), "1") << "at pixel " << status.at("probe-pixel");
+    EXPECT_EQ(status.at("start-pixel-is-background"), "0");
+    // Moving the slider to the end changes the picture.
+    EXPECT_GT(std::stol(status.at("changed-pixels")), 300);
+    ASSERT_TRUE(fs::exists(screenshot));
+    EXPECT_GT(fs::file_size(screenshot), 10000u);
+    std::cout << scenario << ": " << status.at("links") << " links, " << status.at("frames") << " frames, "
+              << status.at("changed-pixels") << " pixels change along the slider; screenshot " << screenshot << "\n";
+  }
+
+  static inline fs::path out_dir_;
+  static inline bool browser_ok_ = false;
+};
+
+TEST_F(ViewInBrowser, DisksInCrossing) { check("disks-in-crossing", "--seed 1 --time-limit 30"); }
+
+TEST_F(ViewInBrowser, Warehouse) { check("warehouse", "--seed 1 --tree decomposition --time-limit 60"); }
+
+// Sixteen drones (96 DoF) do not solve within a test's budget: the page plays the bare RRT's path
+// to the vertex nearest the goal after 10 s (seed 3 has one after 0.5 s here).
+TEST_F(ViewInBrowser, DronesInPipe) { check("drones-in-pipe", "--seed 3 --planner rrt --time-limit 10"); }
+
+}  // namespace
