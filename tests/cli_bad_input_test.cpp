@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_run.hpp"
 #include "fixtures.hpp"
 
@@ -333,6 +335,84 @@ TEST_F(BadInput, RenderWritesOneSvgPerFrameAndTheScene) {
 TEST_F(BadInput, RenderOfAResultWithoutPath) {
   const std::string result = writeAux("render-no-path.json", R"({"solved": false})");
   expectBadInput("render " + write(kValid) + " " + result, "render-no-path.json", "path");
+}
+
+// ---- fibtree view: results that do not fit the scenario, unreadable files, pages never half-written ----
+
+class BadView : public BadUrdf {
+ protected:
+  // A real result of the two-disk probe, as fibtree solve writes it.
+  nlohmann::json probeResult(std::string& scenario_file) {
+    scenario_file = write(kValid);
+    const std::string out = writeAux("view-probe-result.json", "");
+    const CliRun run = runCli("solve " + scenario_file + " --time-limit 20 --seed 1 --threads 1 --quiet --output " + out);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    std::ifstream in(out);
+    return nlohmann::json::parse(in);
+  }
+  std::string page() { return (fs::path(writeAux("view-out/.keep", "")).parent_path() / "view.html").string(); }
+};
+
+TEST_F(BadView, TheProbeResultViews) {
+  std::string scenario_file;
+  const std::string result = writeAux("view-good.json", probeResult(scenario_file).dump());
+  const CliRun run = runCli("view " + scenario_file + " " + result + " --out " + page());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(fs::exists(page()));
+}
+
+TEST_F(BadView, PathOfTheWrongDimension) {
+  std::string scenario_file;
+  nlohmann::json j = probeResult(scenario_file);
+  j["path"][1].erase(j["path"][1].size() - 1);
+  const std::string result = writeAux("view-short-config.json", j.dump());
+  expectBadInput("view " + scenario_file + " " + result + " --out " + page(), "view-short-config.json", "path[1]");
+}
+
+TEST_F(BadView, ResultOfAnotherScenario) {
+  std::string scenario_file;
+  const std::string result = writeAux("view-other-scenario.json", probeResult(scenario_file).dump());
+  expectBadInput("view disks-in-crossing " + result + " --out " + page(), "view-other-scenario.json", "scenario_name");
+}
+
+TEST_F(BadView, UnreadableResultFile) {
+  expectBadInput("view " + write(kValid) + " /nonexistent/result.json --out " + page(), "/nonexistent/result.json", "(file)");
+  const std::string garbage = writeAux("view-garbage.json", "{\"path\": [[0, 1");
+  expectBadInput("view " + write(kValid) + " " + garbage + " --out " + page(), "view-garbage.json", "(document)");
+}
+
+TEST_F(BadView, MissingMesh) {
+  urdf("view_mesh_missing.urdf", R"(<mesh filename="meshes/no_such_mesh.stl"/>)");
+  const std::string result = writeAux("view-any.json", R"({"path": []})");
+  expectBadInput("view " + scenario("view_mesh_missing.urdf") + " " + result + " --out " + page(),
+                 "robots.A.urdf_filename", "no_such_mesh.stl");
+}
+
+TEST_F(BadView, TreesAskedOfAResultWithout) {
+  std::string scenario_file;
+  const std::string result = writeAux("view-no-trees.json", probeResult(scenario_file).dump());
+  expectBadInput("view " + scenario_file + " " + result + " --tree --out " + page(), "view-no-trees.json", "search_trees");
+}
+
+TEST_F(BadView, APageIsNeverHalfWritten) {
+  std::string scenario_file;
+  nlohmann::json j = probeResult(scenario_file);
+  const std::string good = writeAux("view-keep.json", j.dump());
+  // Bad input leaves an earlier page as it was.
+  const std::string target = page();
+  std::ofstream(target) << "earlier page";
+  j["path"][2] = "not a configuration";
+  const std::string bad = writeAux("view-bad-entry.json", j.dump());
+  expectBadInput("view " + scenario_file + " " + bad + " --out " + target, "view-bad-entry.json", "path[2]");
+  std::ifstream in(target);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "earlier page");
+  // A page that cannot be put in place (a folder is in the way) fails and leaves no temporary file.
+  const fs::path folder = fs::path(target).parent_path() / "in-the-way.html";
+  fs::create_directories(folder / "child");
+  expectBadInput("view " + scenario_file + " " + good + " --out " + folder.string(), "in-the-way.html", "(file)");
+  for (const auto& entry : fs::directory_iterator(folder.parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find(".in-the-way.html."), std::string::npos) << entry.path();
 }
 
 }  // namespace

@@ -154,4 +154,40 @@ TEST_F(ViewInBrowser, Warehouse) { check("warehouse", "--seed 1 --tree decomposi
 // to the vertex nearest the goal after 10 s (seed 3 has one after 0.5 s here).
 TEST_F(ViewInBrowser, DronesInPipe) { check("drones-in-pipe", "--seed 3 --planner rrt --time-limit 10"); }
 
+// No browser needed: --tree draws the search trees the result carries and thins them to the size cap.
+TEST(ViewPage, SearchTreesThinnedToTheCap) {
+  const fs::path dir = fs::path(FIBTREE_VIEW_TEST_DIR) / "cap";
+  fs::create_directories(dir);
+  const std::string result = (dir / "maze.json").string();
+  const CliRun solved = runCli("solve disks-in-maze --planner rrt --seed 1 --threads 1 --time-limit 2 --save-trees 100000 --quiet --output " + result);
+  ASSERT_TRUE(solved.exit_code == 0 || solved.exit_code == 1) << solved.output;
+  std::ifstream in(result);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j.at("search_trees").size(), 1u);
+  const auto& tree = j["search_trees"][0];
+  EXPECT_EQ(tree.at("states").size(), tree.at("parents").size());
+  EXPECT_EQ(tree.at("total_vertices").get<std::uint64_t>(), j.at("vertices").get<std::uint64_t>());
+  EXPECT_EQ(tree["parents"][0], -1);
+  EXPECT_EQ(tree["states"][0], j["path"][0]) << "the tree grows from the start";
+
+  auto view = [&](const std::string& name, const std::string& options) {
+    const std::string page = (dir / name).string();
+    const CliRun run = runCli("view disks-in-maze " + result + " --out " + page + " " + options);
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    return std::make_pair(fs::file_size(page), run.output);
+  };
+  const auto bare = view("bare.html", "");
+  const auto full = view("full.html", "--tree");
+  ASSERT_GT(full.first, bare.first + 200000) << "the tree is too small to test the cap: " << full.second;
+  EXPECT_EQ(full.second.find("thinned"), std::string::npos) << full.second;
+  const double cap_mb = (bare.first + (full.first - bare.first) / 3.0) / 1048576.0;
+  const auto capped = view("capped.html", "--tree --max-mb " + std::to_string(cap_mb));
+  EXPECT_LE(capped.first, cap_mb * 1048576.0);
+  EXPECT_GT(capped.first, bare.first);
+  EXPECT_NE(capped.second.find("thinned to fit"), std::string::npos) << capped.second;
+  std::ifstream page(dir / "capped.html");
+  const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"trees_capped\":true"), std::string::npos);
+}
+
 }  // namespace
