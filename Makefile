@@ -30,9 +30,10 @@ test-reference: build
 
 # Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
 # (flat planners in 12-24 dimensions and the URDF scenarios' 30-96-DoF solves, minutes under
-# instrumentation; the URDF code itself runs there through its unit and bad-input tests); the
+# instrumentation; the URDF code itself runs there through its unit and bad-input tests; the
+# browser test's pages, whose generator runs there through the view bad-input and cap tests); the
 # concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow
+SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit
 
 test-asan: deps

@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev libassimp-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
+  # fibtree view: three.js r111 inlined into the pages; headless Chromium for the browser test
+  libjs-three chromium-headless-shell
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()

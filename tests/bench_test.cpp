@@ -1,6 +1,8 @@
 // `fibtree bench` and the SVG writers, driven through the CLI library on the fastest built-in
 // scenario: the files appear, have the documented shape, and bad input is refused.
 #include <gtest/gtest.h>
+
+#include <regex>
 #include <unistd.h>
 
 #include <filesystem>
@@ -98,6 +100,34 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
 
   EXPECT_TRUE(looksLikeSvg(readFile(svg)));
   EXPECT_EQ(count(readFile(svg), "<path "), 2u);  // one step curve per planner
+}
+
+TEST_F(BenchTest, ViewWritesAPagePerPlannerForItsBestRun) {
+  cli::BenchOptions o = smallBench(dir_);
+  o.view = true;
+  ASSERT_EQ(cli::runBench(o), 0);
+  // The best run: solved with the shortest path; its length is in runs.csv as well.
+  const std::string csv = readFile(dir_ / "runs.csv");
+  for (const std::string planner : {"fibration-rrt", "rrt"}) {
+    const fs::path page = dir_ / ("disks-in-crossing-" + planner + "-view.html");
+    ASSERT_TRUE(fs::exists(page)) << page;
+    const std::string html = readFile(page);
+    EXPECT_NE(html.find("\"planner\":\"" + planner + "\""), std::string::npos);
+    EXPECT_NE(html.find("\"scenario\":\"DisksInCrossing\""), std::string::npos);
+    double shortest = 1e300;
+    std::istringstream rows(csv);
+    std::string row;
+    while (std::getline(rows, row)) {
+      std::vector<std::string> cells;
+      std::stringstream cs(row);
+      for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
+      if (cells.size() > 11 && cells[1] == planner && cells[5] == "1") shortest = std::min(shortest, std::stod(cells[11]));
+    }
+    ASSERT_LT(shortest, 1e300) << "no solved run of " << planner;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(html, m, std::regex("\"path_length\":([0-9.eE+-]+)")));
+    EXPECT_NEAR(std::stod(m[1].str()), shortest, 1e-6 * shortest) << planner;
+  }
 }
 
 TEST_F(BenchTest, NamesPlannersByThreadCountWhenSeveralAreBenchmarked) {
