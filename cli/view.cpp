@@ -20,12 +20,6 @@
 namespace fibtree::cli {
 namespace {
 
-// Triangles of one shape in its own frame, as the page draws them.
-struct TriangleMesh {
-  std::vector<float> positions;    // x, y, z per vertex
-  std::vector<std::uint32_t> indices;  // three per triangle
-};
-
 void addVertex(TriangleMesh& m, double x, double y, double z) {
   m.positions.insert(m.positions.end(), {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
 }
@@ -94,7 +88,8 @@ TriangleMesh boxMesh(const Eigen::Vector3d& size) {
   return m;
 }
 
-// The shape as the checker holds it (meshes: the triangles the loaders produced, already scaled).
+}  // namespace
+
 TriangleMesh triangulate(const collision::Shape& shape) {
   using Type = collision::Shape::Type;
   switch (shape.type) {
@@ -113,6 +108,8 @@ TriangleMesh triangulate(const collision::Shape& shape) {
   }
   return {};
 }
+
+namespace {
 
 std::string base64(const void* data, std::size_t bytes) {
   static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

@@ -3,7 +3,9 @@
 // The geometry is fibtree's own: obstacles and robot links triangulated from the collision
 // shapes the checker tests, posed by the robots' forward kinematics along the path.
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +23,14 @@ struct ViewOptions {
 /// What a page shows besides the problem: the result file as `fibtree solve` writes it.
 /// Throws InputError ("FILE: FIELD: message") when the result does not fit the problem (another
 /// scenario, other robots, configurations of the wrong size) or lacks what the options need.
+/// Triangles of one shape in its own frame, as a page draws them: closed and wound outwards for
+/// primitives (cylinders 32 sides, spheres and capsule caps 12 x 24), a mesh's own triangles.
+struct TriangleMesh {
+  std::vector<float> positions;        ///< x, y, z per vertex
+  std::vector<std::uint32_t> indices;  ///< three per triangle
+};
+TriangleMesh triangulate(const collision::Shape& shape);
+
 /// What was written, for the CLI's summary line and tests.
 struct ViewSummary {
   std::size_t bytes = 0;

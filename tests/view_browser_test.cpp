@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 
 #include "cli_run.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "view.hpp"
 
 namespace {
 
@@ -81,7 +83,7 @@ class ViewInBrowser : public ::testing::Test {
 
   // Solves (options give a quick, reproducible result), writes the page, opens it with #probe and
   // checks what the page reports against the scenario.
-  void check(const std::string& scenario, const std::string& solve_options) {
+  void check(const std::string& scenario, const std::string& solve_options, const std::string& view_options = "") {
     if (!browser_ok_)
       GTEST_SKIP() << "cannot start a headless browser (" << browserCommand("DIR")
                    << "); install chromium-headless-shell (scripts/install-deps.sh) or set FIBTREE_BROWSER";
@@ -97,7 +99,7 @@ class ViewInBrowser : public ::testing::Test {
       const nlohmann::json j = nlohmann::json::parse(in);
       ASSERT_GE(j.at("path").size(), 2u) << "the planner left no path to play: " << j.dump().substr(0, 300);
     }
-    const CliRun viewed = runCli("view " + scenario + " " + result + " --out " + page);
+    const CliRun viewed = runCli("view " + scenario + " " + result + " --out " + page + " " + view_options);
     ASSERT_EQ(viewed.exit_code, 0) << viewed.output;
     ASSERT_TRUE(fs::exists(page));
 
@@ -118,6 +120,16 @@ class ViewInBrowser : public ::testing::Test {
     EXPECT_EQ(status.at("robots"), std::to_string(problem.robots.size()));
     EXPECT_EQ(status.at("frames"), "240");
     EXPECT_EQ(status.at("frame-after-slider"), "239");
+    if (!view_options.empty()) {  // --tree: every kept vertex drawn once per robot of its node
+      std::ifstream in(result);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      std::size_t points = 0;
+      for (const auto& t : j.at("search_trees")) points += t.at("states").size() * problem.robots.size();
+      EXPECT_GT(points, 0u);
+      EXPECT_EQ(status.at("tree-points"), std::to_string(points));
+    } else {
+      EXPECT_EQ(status.at("tree-points"), "0");
+    }
 
     // Robot 0's first link where fibtree's forward kinematics put it at the start.
     const auto& robot = problem.robots.front();
@@ -146,7 +158,7 @@ class ViewInBrowser : public ::testing::Test {
   static inline bool browser_ok_ = false;
 };
 
-TEST_F(ViewInBrowser, DisksInCrossing) { check("disks-in-crossing", "--seed 1 --time-limit 30"); }
+TEST_F(ViewInBrowser, DisksInCrossing) { check("disks-in-crossing", "--seed 1 --time-limit 30 --save-trees 5000", "--tree"); }
 
 TEST_F(ViewInBrowser, Warehouse) { check("warehouse", "--seed 1 --tree decomposition --time-limit 60"); }
 
@@ -188,6 +200,81 @@ TEST(ViewPage, SearchTreesThinnedToTheCap) {
   std::ifstream page(dir / "capped.html");
   const std::string text((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"trees_capped\":true"), std::string::npos);
+}
+
+// The page's triangles are the checker's shapes: closed, wound outwards, on the shapes' surfaces.
+struct MeshCheck {
+  double volume = 0.0;    // signed: positive when wound outwards
+  int open_edges = 0;     // edges of non-degenerate triangles without their reverse
+  double min_radius = 1e300, max_radius = 0.0;
+};
+
+MeshCheck checkMesh(const fibtree::cli::TriangleMesh& m) {
+  MeshCheck out;
+  auto vertex = [&](std::uint32_t i) {
+    return Eigen::Vector3d(m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]);
+  };
+  auto key = [&](const Eigen::Vector3d& v) {
+    return std::to_string(std::llround(v.x() * 1e5)) + "," + std::to_string(std::llround(v.y() * 1e5)) + "," +
+           std::to_string(std::llround(v.z() * 1e5));
+  };
+  std::map<std::pair<std::string, std::string>, int> edges;
+  for (std::size_t t = 0; t < m.indices.size(); t += 3) {
+    const Eigen::Vector3d a = vertex(m.indices[t]), b = vertex(m.indices[t + 1]), c = vertex(m.indices[t + 2]);
+    out.volume += a.dot(b.cross(c)) / 6.0;
+    if ((b - a).cross(c - a).norm() < 1e-9) continue;  // the poles' zero-area triangles
+    edges[{key(a), key(b)}]++;
+    edges[{key(b), key(c)}]++;
+    edges[{key(c), key(a)}]++;
+  }
+  for (const auto& [edge, n] : edges)
+    if (n != 1 || !edges.count({edge.second, edge.first})) ++out.open_edges;
+  for (std::size_t i = 0; i < m.positions.size() / 3; ++i) {
+    const double r = vertex(static_cast<std::uint32_t>(i)).norm();
+    out.min_radius = std::min(out.min_radius, r);
+    out.max_radius = std::max(out.max_radius, r);
+  }
+  return out;
+}
+
+TEST(ViewGeometry, PrimitivesAreClosedAndOnTheShapes) {
+  using fibtree::collision::Shape;
+  const double pi = 3.14159265358979323846;
+  const MeshCheck box = checkMesh(fibtree::cli::triangulate(Shape::box({1.0, 2.0, 3.0})));
+  EXPECT_NEAR(box.volume, 6.0, 1e-6);
+  EXPECT_EQ(box.open_edges, 0);
+  EXPECT_NEAR(box.max_radius, std::sqrt(0.25 + 1 + 2.25), 1e-6);
+
+  const MeshCheck cylinder = checkMesh(fibtree::cli::triangulate(Shape::cylinder(0.5, 2.0)));
+  EXPECT_NEAR(cylinder.volume, 0.5 * 32 * 0.25 * std::sin(2 * pi / 32) * 2.0, 1e-6);  // the inscribed prism
+  EXPECT_EQ(cylinder.open_edges, 0);
+
+  const MeshCheck sphere = checkMesh(fibtree::cli::triangulate(Shape::sphere(0.7)));
+  EXPECT_EQ(sphere.open_edges, 0);
+  EXPECT_NEAR(sphere.min_radius, 0.7, 1e-6);
+  EXPECT_NEAR(sphere.max_radius, 0.7, 1e-6);
+  EXPECT_LT(sphere.volume, 4.0 / 3 * pi * 0.343);
+  EXPECT_GT(sphere.volume, 0.95 * 4.0 / 3 * pi * 0.343);
+
+  const MeshCheck capsule = checkMesh(fibtree::cli::triangulate(Shape::capsule(0.5, 2.0)));
+  EXPECT_EQ(capsule.open_edges, 0);
+  const double capsule_volume = pi * 0.25 * 2.0 + 4.0 / 3 * pi * 0.125;
+  EXPECT_LT(capsule.volume, capsule_volume);
+  EXPECT_GT(capsule.volume, 0.95 * capsule_volume);
+  EXPECT_NEAR(capsule.max_radius, 1.5, 1e-6);
+}
+
+TEST(ViewGeometry, MeshesKeepTheirTriangles) {
+  using fibtree::collision::Shape;
+  const Shape tetra = Shape::mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
+  const fibtree::cli::TriangleMesh m = fibtree::cli::triangulate(tetra);
+  ASSERT_EQ(m.positions.size(), 12u);
+  ASSERT_EQ(m.indices.size(), 12u);
+  for (std::size_t i = 0; i < 4; ++i)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(m.positions[3 * i + k], static_cast<float>(tetra.vertices[i][k]));
+  for (std::size_t t = 0; t < 4; ++t)
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(m.indices[3 * t + k], static_cast<std::uint32_t>(tetra.triangles[t][k]));
+  EXPECT_NEAR(checkMesh(m).volume, 1.0 / 6, 1e-7);
 }
 
 }  // namespace
