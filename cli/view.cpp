@@ -14,6 +14,7 @@
 #include <unordered_map>
 
 #include "fibtree/engine/planner.hpp"
+#include "output_error.hpp"
 #include "report.hpp"
 #include "view_assets.hpp"
 
@@ -321,7 +322,7 @@ void writeFileAtomically(const std::string& text, const std::string& out_file) {
   tmp_name.insert(0, 1, '.').append(".XXXXXX");
   std::string tmp = (dir / tmp_name).string();
   const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw InputError(out_file + ": (file): cannot create the page in " + dir.string() + ": " + std::strerror(errno));
+  if (fd < 0) throw OutputError(out_file + ": (file): cannot create the page in " + dir.string() + ": " + std::strerror(errno));
   ::close(fd);
   bool ok = false;
   {
@@ -335,7 +336,7 @@ void writeFileAtomically(const std::string& text, const std::string& out_file) {
   if (ok) std::filesystem::rename(tmp, target, ec);
   if (!ok || ec) {
     std::filesystem::remove(tmp, ec);
-    throw InputError(out_file + ": (file): cannot write the page");
+    throw OutputError(out_file + ": (file): cannot write the page");
   }
 }
 
