@@ -163,8 +163,8 @@ TEST_F(ViewInBrowser, DisksInCrossing) { check("disks-in-crossing", "--seed 1 --
 TEST_F(ViewInBrowser, Warehouse) { check("warehouse", "--seed 1 --tree decomposition --time-limit 60"); }
 
 // Sixteen drones (96 DoF) do not solve within a test's budget: the page plays the bare RRT's path
-// to the vertex nearest the goal after 10 s (seed 3 has one after 0.5 s here).
-TEST_F(ViewInBrowser, DronesInPipe) { check("drones-in-pipe", "--seed 3 --planner rrt --time-limit 10"); }
+// to the vertex nearest the goal after 4 s (seed 3 has one after 0.5 s here).
+TEST_F(ViewInBrowser, DronesInPipe) { check("drones-in-pipe", "--seed 3 --planner rrt --time-limit 4"); }
 
 // No browser needed: --tree draws the search trees the result carries and thins them to the size cap.
 TEST(ViewPage, SearchTreesThinnedToTheCap) {
