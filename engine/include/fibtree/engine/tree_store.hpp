@@ -44,13 +44,13 @@ class TreeStore {
   std::size_t capacity() const { return capacity_; }
   int stateSize() const { return state_size_; }
 
-  /// Requires id < size() (or that the caller added `id` itself).
+  /// Requires id < size() (or that the caller added `id` itself); Debug builds check id < capacity().
   const double* state(VertexId id) const {
-    FIBTREE_ASSERT(id < claimed_.load(std::memory_order_relaxed), "TreeStore::state: no such vertex");
+    FIBTREE_ASSERT(id < capacity_, "TreeStore::state: no such vertex");
     return chunks_[id >> kChunkBits].load(std::memory_order_acquire)->states + (id & (kChunkSize - 1)) * state_size_;
   }
   VertexId parent(VertexId id) const {
-    FIBTREE_ASSERT(id < claimed_.load(std::memory_order_relaxed), "TreeStore::parent: no such vertex");
+    FIBTREE_ASSERT(id < capacity_, "TreeStore::parent: no such vertex");
     return chunks_[id >> kChunkBits].load(std::memory_order_acquire)->parents[id & (kChunkSize - 1)];
   }
 
