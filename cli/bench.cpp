@@ -39,7 +39,9 @@
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "output_error.hpp"
+#include "report.hpp"
 #include "run_table.hpp"
+#include "view.hpp"
 
 namespace fibtree::cli {
 
@@ -143,7 +145,7 @@ std::string outcomeOf(const engine::Result& r, bool path_correct) {
 
 /// Runs the job in this process and describes it as a row (never throws).
 RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double time_limit_s, bool recheck,
-               const std::function<void(const BenchRun&)>& before_run) {
+               const std::function<void(const BenchRun&)>& before_run, const std::string& result_json) {
   RunRow row;
   row.group = e.group;
   row.scenario = e.scenario;
@@ -183,6 +185,10 @@ RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double ti
       if (!check.valid) row.message = "re-check: " + check.reason;
     }
     row.outcome = outcomeOf(r, row.path_correct);
+    // For --view: the whole result (path included), which the row does not carry.
+    if (!result_json.empty() && !r.path.empty())
+      writeJson(resultToJson(problem, r, RunInfo{problem.source, job.seed, p.threads, engine::toString(p.tree)}),
+                result_json);
   } catch (const std::exception& ex) {
     row.outcome = "exception";
     row.message = ex.what();
@@ -224,7 +230,8 @@ void writeAll(int fd, const std::string& text) {
 /// (signal, exit without a row) is a crash; one that outlives `watchdog_s` is killed. Both count
 /// as failures at every time.
 RunRow runIsolated(const Entry& e, const PlannerChoice& p, const Job& job, double time_limit_s, bool recheck,
-                   const std::function<void(const BenchRun&)>& before_run, double watchdog_s) {
+                   const std::function<void(const BenchRun&)>& before_run, double watchdog_s,
+                   const std::string& result_json = "") {
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("bench: cannot create a pipe for a run's child process");
   std::fflush(stdout);
@@ -239,7 +246,7 @@ RunRow runIsolated(const Entry& e, const PlannerChoice& p, const Job& job, doubl
   if (pid == 0) {
     ::close(fds[0]);
     std::ostringstream out;
-    writeRun(out, runHere(e, p, job, time_limit_s, recheck, before_run));
+    writeRun(out, runHere(e, p, job, time_limit_s, recheck, before_run, result_json));
     writeAll(fds[1], out.str());
     ::close(fds[1]);
     ::_exit(0);  // no atexit handlers, no flushing of the parent's copied buffers
@@ -546,6 +553,37 @@ std::string limitsNote(const BenchOptions& o, std::size_t jobs, std::size_t mine
 /// Time a child may take before it is killed: the limit, then its re-check and start-up.
 double watchdogFor(double time_limit_s) { return 2.0 * time_limit_s + 120.0; }
 
+// The run a viewer shows for a planner: solved with the shortest path, else nearest the goal.
+bool betterRun(const RunRow& a, const RunRow& b) {
+  if (a.solved() != b.solved()) return a.solved();
+  if ((a.path_states == 0) != (b.path_states == 0)) return a.path_states != 0;
+  return a.solved() ? a.path_length < b.path_length : a.goal_distance < b.goal_distance;
+}
+
+/// --view: one 3-D page per planner of the entry from its best run's result file; the result
+/// files (one per run, written by the runs' child processes) are removed afterwards.
+void writeBestViews(const Entry& e, const std::vector<std::vector<const RunRow*>>& by_planner,
+                    const std::filesystem::path& out_dir, const std::function<std::string(std::size_t)>& json_of) {
+  for (std::size_t c = 0; c < e.planners.size(); ++c) {
+    const RunRow* best = nullptr;
+    for (const RunRow* r : by_planner[c])
+      if (!best || betterRun(*r, *best)) best = r;
+    if (best && best->path_states > 0) {
+      std::ifstream in(json_of(best->job));
+      if (in) {
+        const nlohmann::json result = nlohmann::json::parse(in);
+        std::string name = e.planners[c].log_name.substr(std::string("geometric_").size());
+        std::replace(name.begin(), name.end(), ':', '_');
+        ViewOptions view;
+        view.result_file = "best run of " + e.planners[c].label;
+        writeViewPage(*e.problem, result, view, (out_dir / (e.key + "-" + name + "-view.html")).string());
+      }
+    }
+    std::error_code ec;
+    for (const RunRow* r : by_planner[c]) std::filesystem::remove(json_of(r->job), ec);
+  }
+}
+
 }  // namespace
 
 bool parseShard(const std::string& text, BenchOptions& options, std::string& error) {
@@ -676,6 +714,7 @@ int runBench(const BenchOptions& options) {
   if (!csv) throw OutputError(csv_path + ": cannot write the run table");
   writeRunHeader(csv);
   const std::string note = limitsNote(options, jobs.size(), mine.size());
+  auto json_of = [&](std::size_t job) { return (out_dir / (".run-" + std::to_string(job) + ".json")).string(); };
 
   std::vector<RunRow> rows;
   rows.reserve(mine.size());
@@ -696,7 +735,7 @@ int runBench(const BenchOptions& options) {
       const PlannerChoice& planner = entry.planners[job.planner];
       progress.running(planner.label, job.run + 1, entry.runs);
       RunRow row = runIsolated(entry, planner, job, entry.time_limit_s, true, options.before_run,
-                               watchdogFor(entry.time_limit_s));
+                               watchdogFor(entry.time_limit_s), options.view ? json_of(j) : std::string());
       row.job = j;
       row.jobs = jobs.size();
       writeRun(csv, row);
@@ -708,6 +747,7 @@ int runBench(const BenchOptions& options) {
     progress.endScenario();
     if (!csv) throw OutputError(csv_path + ": cannot write the run table");
     writeOmplLog(entry, options, note, by_planner, started, secondsSince(t0), (out_dir / (entry.key + ".log")).string());
+    if (options.view) writeBestViews(entry, by_planner, out_dir, json_of);
   }
   writeSummary(rows, note, options.out_dir);
   std::printf("\n%s%s", note.c_str(), summaryTable(rows).c_str());

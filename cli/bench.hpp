@@ -36,6 +36,7 @@ struct BenchOptions {
   int shard_index = 1, shard_count = 1;
   /// Called in each run's child process before the planner starts (instrumentation, tests).
   std::function<void(const BenchRun&)> before_run;
+  bool view = false;  ///< also write DIR/<scenario>-<planner>-view.html: each planner's best run in 3-D
 };
 
 /// Parses "I/N" (1 <= I <= N) into the options; false with `error` set otherwise.

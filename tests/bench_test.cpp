@@ -1,6 +1,8 @@
 // `fibtree bench` and the SVG writers, driven through the CLI library on the fastest built-in
 // scenario: the files appear, have the documented shape, and bad input is refused.
 #include <gtest/gtest.h>
+
+#include <regex>
 #include <unistd.h>
 
 #include <filesystem>
@@ -102,6 +104,29 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
 
   EXPECT_TRUE(looksLikeSvg(readFile(svg)));
   EXPECT_EQ(count(readFile(svg), "<path "), 4u);  // one step curve and one interval band per planner
+}
+
+TEST_F(BenchTest, ViewWritesAPagePerPlannerForItsBestRun) {
+  cli::BenchOptions o = smallBench(dir_);
+  o.view = true;
+  ASSERT_EQ(cli::runBench(o), 0);
+  // The best run: solved with the shortest path; its length is in runs.csv as well.
+  const auto rows = cli::readRuns((dir_ / "runs.csv").string());
+  for (const std::string planner : {"fibration-rrt", "rrt"}) {
+    const fs::path page = dir_ / ("disks-in-crossing-" + planner + "-view.html");
+    ASSERT_TRUE(fs::exists(page)) << page;
+    const std::string html = readFile(page);
+    EXPECT_NE(html.find("\"planner\":\"" + planner + "\""), std::string::npos);
+    EXPECT_NE(html.find("\"scenario\":\"DisksInCrossing\""), std::string::npos);
+    double shortest = 1e300;
+    for (const auto& r : rows)
+      if (r.planner == planner && r.solved()) shortest = std::min(shortest, r.path_length);
+    ASSERT_LT(shortest, 1e300) << "no solved run of " << planner;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(html, m, std::regex("\"path_length\":([0-9.eE+-]+)")));
+    EXPECT_NEAR(std::stod(m[1].str()), shortest, 1e-6 * shortest) << planner;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / ".run-0.json")) << "the runs' result files are removed";
 }
 
 TEST_F(BenchTest, NamesPlannersByThreadCountWhenSeveralAreBenchmarked) {

@@ -98,6 +98,11 @@ struct PlannerSettings {
 
   // dRRT (PlannerKind::Drrt): seconds of PRM roadmap construction per robot, inside the time limit.
   double drrt_roadmap_time_s = 1.0;
+
+  // Search-tree export (fibtree view --tree), as OMPL's getPlannerData hands back the graph a
+  // run built: per tree node, up to this many of its search tree's vertices, spread evenly over
+  // insertion order, are copied into Result::search_trees when the solve ends. 0: none.
+  std::size_t keep_search_tree_vertices = 0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
@@ -115,6 +120,17 @@ struct NodeStats {
   std::uint64_t vertices = 0;
   std::uint64_t iterations = 0;
   double first_solution_s = -1.0;  ///< -1: not solved
+};
+
+/// One node's search tree as a solve left it (PlannerSettings::keep_search_tree_vertices).
+struct SearchTree {
+  int node = 0;                      ///< index in the fibration tree (0: the root)
+  int state_size = 0;                ///< doubles per state: the node space's storage layout
+  std::uint64_t total_vertices = 0;  ///< vertices the tree held; every stride-th of them is kept
+  std::uint64_t stride = 1;
+  std::vector<double> states;        ///< kept vertices, state_size doubles each, in insertion order
+  /// Per kept vertex: the kept vertex its edge runs to (its nearest kept ancestor), -1 at a root.
+  std::vector<std::int64_t> parents;
 };
 
 struct Result {
@@ -138,6 +154,7 @@ struct Result {
   double margin_scale = 0.0;  ///< safety margin used: 1 full, 0.5 or 0.25 shrunk, 0 none
   std::vector<NodeStats> nodes;
   std::string message;  ///< why the input was invalid, or what went wrong inside
+  std::vector<SearchTree> search_trees;  ///< see PlannerSettings::keep_search_tree_vertices
 
   bool solved() const { return status == Status::Exact; }
 };
