@@ -37,7 +37,8 @@ nlohmann::json resultToJson(const engine::Problem& problem, const engine::Result
   nlohmann::json nodes = nlohmann::json::array();
   for (const auto& n : result.nodes)
     nodes.push_back({{"dimension", n.dimension}, {"vertices", n.vertices}, {"iterations", n.iterations},
-                     {"first_solution_s", n.first_solution_s}});
+                     {"first_solution_s", n.first_solution_s}, {"lift_attempts", n.lift_attempts},
+                     {"lift_failures", n.lift_failures}});
   j["nodes"] = nodes;
   return j;
 }

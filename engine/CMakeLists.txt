@@ -1,4 +1,4 @@
-add_library(fibtree_engine src/tree_store.cpp src/nearest.cpp src/problem.cpp src/node_planner.cpp src/planner.cpp src/path_check.cpp src/fibration_tree.cpp src/fibration_rrt.cpp
+add_library(fibtree_engine src/tree_store.cpp src/nearest.cpp src/problem.cpp src/node_planner.cpp src/planner.cpp src/path_check.cpp src/fibration_tree.cpp src/fibration_rrt.cpp src/partial_map.cpp src/task_steering.cpp src/partial_section.cpp
                            src/section_search.cpp
                            src/ompl_bridge.cpp)
 add_library(fibtree::engine ALIAS fibtree_engine)

@@ -43,6 +43,7 @@ FILES = [
     ("robots/forklift.urdf", 0.01),
     ("robots/lifttruck.urdf", 0.01),
     ("robots/kuka_lwr/kuka_endeffector_mobile.urdf", 0.005),
+    ("robots/kuka_lwr/kuka_endeffector.urdf", 0.005),
     ("robots/kuka_lwr/kuka_mobile_base_only.urdf", 0.005),
     ("objects/pipe.urdf", 0.05),
     ("objects/warehouse.urdf", 0.05),

@@ -1,5 +1,6 @@
 #include "fibtree/collision/robot.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -276,6 +277,23 @@ void RobotModel::framePoses(const double* q, Eigen::Isometry3d* out) const {
     const Joint& joint = joints_[j];
     out[j + 1] = out[joint.parent_frame] * joint.origin * jointMotion(joint, joint.driven ? q[joint.coordinate] : 0.0);
   }
+}
+
+int RobotModel::frameIndex(const std::string& name) const {
+  for (std::size_t j = 0; j < joints_.size(); ++j)
+    if (joints_[j].child_link == name || joints_[j].name == name) return static_cast<int>(j) + 1;
+  for (const Link& link : links_)
+    if (link.name == name) return link.frame;
+  return -1;
+}
+
+std::vector<std::string> RobotModel::frameNames() const {
+  std::vector<std::string> names;
+  for (const Joint& joint : joints_)
+    if (!joint.child_link.empty()) names.push_back(joint.child_link);
+  for (const Link& link : links_)
+    if (std::find(names.begin(), names.end(), link.name) == names.end()) names.push_back(link.name);
+  return names;
 }
 
 void RobotModel::linkPoses(const double* q, Eigen::Isometry3d* out) const {

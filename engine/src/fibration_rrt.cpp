@@ -8,8 +8,10 @@
 
 #include "fibtree/scheduler/quantum_sizer.hpp"
 #include "node_planner.hpp"
+#include "partial_section.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"
+#include "task_steering.hpp"
 
 namespace fibtree::engine::detail {
 namespace {
@@ -126,6 +128,15 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
   }
 }
 
+// A node whose one child is a task-space image extends by Jacobian propagation (spec A.4).
+void addTaskSteering(const FibrationTree& tree, int node, const std::shared_ptr<const collision::MotionValidator>& motion,
+                     NodeSetup& setup) {
+  if (tree.kindBelow(node) != FibrationKind::Partial) return;
+  const int child = tree.node(node).children[0];
+  if (auto map = std::dynamic_pointer_cast<const TaskSpaceMap>(tree.node(child).partial))
+    setup.steering = std::make_shared<TaskSteering>(std::move(map), tree.node(child).space, motion);
+}
+
 scheduler::QuantumSizer makeSizer(const FibrationTree& tree, const PlannerSettings& settings) {
   // Wall time only where the result is timing-dependent anyway (see quantum_sizer.hpp).
   const scheduler::QuantumMode mode = !settings.adaptive_quantum ? scheduler::QuantumMode::Fixed
@@ -148,6 +159,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   const int n = tree.size();
   std::vector<std::unique_ptr<NodePlanner>> planners(n);
   const std::shared_ptr<MemoryBudget> budget = makeBudget(settings);
+  std::vector<std::shared_ptr<const PartialRestrictionSampler>> lift_samplers(n);
   int max_state = 0;
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
@@ -162,7 +174,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     const std::vector<double> goal_state = tree.projectFromRoot(i, problem.goal.data());
     const double threshold = i == 0 ? problem.goal_threshold : settings.child_goal_threshold;
     auto ball = std::make_shared<BallGoal>(motion->checker().space(), goal_state, threshold);
-    if (settings.goal_mode == GoalMode::BottomUp && !children.empty()) {
+    // Liftable goal regions insert by index maps: nodes with partial children keep top-down goals.
+    if (settings.goal_mode == GoalMode::BottomUp && !children.empty() && !tree.hasPartialChild(i)) {
       // The root must still end in the user's goal region: its liftable region is intersected with it.
       setup.goal = std::make_shared<LiftableGoal>(tree, i, children, goal_state, threshold,
                                                   i == 0 ? std::shared_ptr<const GoalRegion>(ball) : nullptr);
@@ -174,7 +187,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     setup.max_vertices = settings.max_vertices;
     setup.budget = budget;
     setup.stop_when_solved = i == 0;
-    if (!children.empty()) setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+    if (tree.hasPartialChild(i)) {
+      auto sampler = std::make_shared<PartialRestrictionSampler>(tree, i, children, settings);
+      lift_samplers[i] = sampler;
+      setup.sampler = sampler;
+      addTaskSteering(tree, i, motion, setup);
+    } else if (!children.empty()) {
+      setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+    }
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }
 
@@ -209,7 +229,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!started[id].exchange(true) && settings.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
-      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
+      if (tree.kindBelow(id) == FibrationKind::Partial)
+        PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run();
+      else
+        SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
     }
   };
   if (settings.deterministic) {
@@ -241,6 +264,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     result.tree_bytes += planners[i]->treeBytes();
     result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
                             planners[i]->iterations(), first_solution_s[i].load()});
+    if (lift_samplers[i]) {
+      result.nodes.back().lift_attempts = lift_samplers[i]->lifts();
+      result.nodes.back().lift_failures = lift_samplers[i]->liftFailures();
+    }
   }
   const NodePlanner& root = *planners[0];
   if (root.solved()) {

@@ -1,6 +1,8 @@
 #include "fibtree/engine/fibration_tree.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -36,8 +38,21 @@ void FibrationTree::connect(int parent, int child) {
   nodes_[parent].children.push_back(child);
 }
 
+void FibrationTree::connectPartial(int parent, int child, std::shared_ptr<const PartialMap> map) {
+  if (!map) throw TreeError("partial edge without a map");
+  connect(parent, child);
+  nodes_[child].partial = std::move(map);
+}
+
+bool FibrationTree::hasPartialChild(int node) const {
+  for (int c : nodes_[node].children)
+    if (nodes_[c].partial) return true;
+  return false;
+}
+
 FibrationKind FibrationTree::kindBelow(int node) const {
   const auto n = nodes_[node].children.size();
+  if (n == 1 && nodes_[nodes_[node].children[0]].partial) return FibrationKind::Partial;
   return n == 0 ? FibrationKind::None : n == 1 ? FibrationKind::Sequential : FibrationKind::Parallel;
 }
 
@@ -52,6 +67,11 @@ void FibrationTree::finish(spaces::Metric metric) {
       if (!seen.insert(k).second) throw TreeError("the projections through " + nodes_[k].name + " form a cycle");
     }
   }
+  // Anchors top-down: a node's parent comes before it on every root path.
+  std::vector<int> order{0};
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int c : nodes_[order[k]].children) order.push_back(c);
+  for (int i : order) nodes_[i].anchor = i == 0 || nodes_[i].partial ? i : nodes_[nodes_[i].parent].anchor;
   for (FibrationNode& n : nodes_) {
     n.space = spaces::Space();
     n.state_offsets.clear();
@@ -70,6 +90,15 @@ void FibrationTree::finish(spaces::Metric metric) {
       }
     }
     n.space.setMetric(metric);
+    if (n.partial) {
+      if (n.partial->childSize() != n.space.storageSize())
+        throw TreeError("the partial edge onto " + n.name + " (" + n.partial->describe() + ") has " +
+                        std::to_string(n.partial->childSize()) + " coordinates, the node " +
+                        std::to_string(n.space.storageSize()));
+      for (int k = 0; k < n.space.storageSize(); ++k)
+        if (n.root_axes[static_cast<std::size_t>(k)] != k)
+          throw TreeError("the robots of " + n.name + " must index its own state in order (it is a partial child)");
+    }
   }
   child_in_parent_.assign(size(), {});
   fiber_axes_.assign(size(), {});
@@ -79,6 +108,17 @@ void FibrationTree::finish(spaces::Metric metric) {
     for (int c : parent.children) {
       const FibrationNode& child = nodes_[c];
       std::vector<int>& map = child_in_parent_[c];
+      if (child.partial) {
+        for (int at : child.partial->parentAxes()) {
+          if (at < 0 || at >= static_cast<int>(covered_by.size()))
+            throw TreeError("the partial edge onto " + child.name + " reads coordinates " + parent.name + " does not have");
+          if (covered_by[at] != -1)
+            throw TreeError("nodes " + nodes_[covered_by[at]].name + " and " + child.name + " share a robot below " +
+                            parent.name);
+          covered_by[at] = c;
+        }
+        continue;
+      }
       for (int a : child.root_axes) {
         const auto it = std::find(parent.root_axes.begin(), parent.root_axes.end(), a);
         if (it == parent.root_axes.end())
@@ -97,19 +137,27 @@ void FibrationTree::finish(spaces::Metric metric) {
         if (covered_by[i] == -1) fiber_axes_[p].push_back(static_cast<int>(i));
       if (parent.children.size() >= 2 && !fiber_axes_[p].empty())
         throw TreeError("the children of " + parent.name + " do not cover all of its robots (a parallel fibration is a product)");
-      if (parent.children.size() == 1 && fiber_axes_[p].empty())
+      if (parent.children.size() == 1 && fiber_axes_[p].empty() && !nodes_[parent.children[0]].partial)
         throw TreeError("node " + nodes_[parent.children[0]].name + " equals its parent " + parent.name +
                         ": a sequential fibration must drop robots or DoFs");
     }
   }
 }
 
-void FibrationTree::project(int child, const double* parent_state, double* child_state) const {
+bool FibrationTree::project(int child, const double* parent_state, double* child_state) const {
+  if (const PartialMap* partial = nodes_[child].partial.get()) {
+    if (partial->project(parent_state, child_state)) return true;
+    std::fill(child_state, child_state + partial->childSize(), std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
   const auto& map = child_in_parent_[child];
   for (std::size_t i = 0; i < map.size(); ++i) child_state[i] = parent_state[map[i]];
+  return true;
 }
 
 void FibrationTree::insert(int child, const double* child_state, double* parent_state) const {
+  if (nodes_[child].partial)
+    throw std::logic_error("node " + nodes_[child].name + " hangs on a partial edge: lift it through its map");
   const auto& map = child_in_parent_[child];
   for (std::size_t i = 0; i < map.size(); ++i) parent_state[map[i]] = child_state[i];
 }
@@ -117,7 +165,16 @@ void FibrationTree::insert(int child, const double* child_state, double* parent_
 std::vector<double> FibrationTree::projectFromRoot(int node, const double* root_state) const {
   const FibrationNode& n = nodes_[node];
   std::vector<double> out(n.root_axes.size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = root_state[n.root_axes[i]];
+  if (n.anchor == 0) {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = root_state[n.root_axes[i]];
+    return out;
+  }
+  // Below a partial edge: the anchor's state through its parent, then the index map.
+  const FibrationNode& anchor = nodes_[n.anchor];
+  const std::vector<double> above = projectFromRoot(anchor.parent, root_state);
+  std::vector<double> anchored(static_cast<std::size_t>(anchor.space.storageSize()));
+  project(n.anchor, above.data(), anchored.data());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = anchored[static_cast<std::size_t>(n.root_axes[i])];
   return out;
 }
 
@@ -129,6 +186,7 @@ std::string FibrationTree::describe() const {
     for (std::size_t r = 0; r < n.robots.size(); ++r) out << (r ? ", " : "") << n.robots[r].name;
     out << "]";
     if (!n.children.empty()) out << "  -> " << toString(kindBelow(i)) << " fibration";
+    if (n.partial) out << "  (" << n.partial->describe() << ")";
     out << "\n";
     for (int c : n.children) self(self, c, depth + 1);
   };

@@ -56,13 +56,14 @@ void NodePlanner::publishSolution(VertexId goal_vertex) {
   solution_.store(snapshot, std::memory_order_release);
 }
 
-void NodePlanner::drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const {
+bool NodePlanner::drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const {
   if (rng.uniform01() < setup_.goal_bias)
     setup_.goal->sampleGoal(rng, sample);
   else if (setup_.sampler)
-    setup_.sampler->sample(rng, sample, scratch.child.data());
+    return setup_.sampler->sampleOrReject(rng, sample, scratch.child.data());
   else
     space_.sampleUniform(rng, sample);
+  return true;
 }
 
 std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
@@ -72,11 +73,44 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if ((setup_.stop_when_solved && solved()) || stop.stopRequested()) break;
-    drawSample(rng, sample, scratch);
+    if (!drawSample(rng, sample, scratch)) continue;
     double d = 0.0;
     const VertexId near = index_.nearest(sample, &d, &scratch.distance_evaluations);
     if (!(d > 0.0)) continue;  // the sample is already in the tree
     const double* near_state = store_.state(near);
+    if (setup_.steering) {
+      scratch.chain.clear();
+      setup_.steering->steer(near_state, sample, ctx, scratch.chain);
+      const std::size_t n = static_cast<std::size_t>(space_.storageSize());
+      VertexId last = near;
+      bool halt = false;
+      for (std::size_t k = 0; k * n < scratch.chain.size(); ++k) {
+        const double* q = scratch.chain.data() + k * n;
+        if (!chargeVertex()) {
+          stop.requestStop(scheduler::StopReason::MemoryLimit);
+          halt = true;
+          break;
+        }
+        last = store_.add(q, last);
+        if (last == kNoVertex) {
+          refundVertex();
+          stop.requestStop(scheduler::StopReason::VertexLimit);
+          halt = true;
+          break;
+        }
+        index_.update();
+        if (!solved() && setup_.goal->satisfied(q)) {
+          publishSolution(last);
+          halt = setup_.stop_when_solved;
+          break;
+        }
+      }
+      if (halt) {
+        ++done;
+        break;
+      }
+      continue;
+    }
     const double* target = sample;
     if (d > setup_.range) {
       space_.interpolate(near_state, sample, setup_.range / d, extended);
@@ -114,7 +148,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if (stop.stopRequested()) break;
-    drawSample(rng, sample, scratch);
+    if (!drawSample(rng, sample, scratch)) continue;
     double d = 0.0;
     std::int64_t parent = index_.nearest(sample, &d, &scratch.distance_evaluations);
     scratch.distance_evaluations += out.size();
@@ -128,6 +162,23 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
       }
     }
     if (!(d > 0.0)) continue;
+    if (setup_.steering) {
+      scratch.chain.clear();
+      setup_.steering->steer(near_state, sample, ctx, scratch.chain);
+      bool reached = false;
+      for (std::size_t k = 0; k * n < scratch.chain.size() && !reached; ++k) {
+        const double* q = scratch.chain.data() + k * n;
+        out.states.insert(out.states.end(), q, q + n);
+        out.parents.push_back(parent);
+        parent = -static_cast<std::int64_t>(out.size());  // the state just buffered
+        reached = setup_.stop_when_solved && setup_.goal->satisfied(q);
+      }
+      if (reached) {
+        ++done;
+        break;
+      }
+      continue;
+    }
     const double* target = sample;
     if (d > setup_.range) {
       space_.interpolate(near_state, sample, setup_.range / d, extended);

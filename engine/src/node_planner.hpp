@@ -30,6 +30,7 @@ inline collision::Interrupt interruptOn(const scheduler::StopToken& stop) {
 struct ExtendScratch {
   using Buffer = std::vector<double, tbb::cache_aligned_allocator<double>>;
   Buffer sample, extended, child;
+  std::vector<double> chain;  ///< steered extensions (Steering::steer), grown once to its largest
   std::uint64_t distance_evaluations = 0;  ///< by nearest queries: a deterministic work count
   void fit(int state_size, int child_size = 0) {
     sample.resize(state_size);
@@ -58,6 +59,23 @@ class NodeSampler {
   virtual ~NodeSampler() = default;
   /// Writes one state into `out`; `scratch` holds at least the largest child state.
   virtual void sample(spaces::Rng& rng, double* out, double* scratch) const = 0;
+  /// The same for samplers that may reject (a failed lift through a partial edge): false means
+  /// no sample this iteration.
+  virtual bool sampleOrReject(spaces::Rng& rng, double* out, double* scratch) const {
+    sample(rng, out, scratch);
+    return true;
+  }
+};
+
+/// An extend step other than the straight segment: the states a controller reaches from `from`
+/// towards `to` (task-space propagation), each one valid and each segment from `from` on
+/// checked. Appends them to `out` (flattened node states); appends nothing when it cannot move.
+/// Threading: const and called concurrently.
+class Steering {
+ public:
+  virtual ~Steering() = default;
+  virtual void steer(const double* from, const double* to, collision::CollisionContext& ctx,
+                     std::vector<double>& out) const = 0;
 };
 
 /// A node's goal region. Threading: const and called concurrently.
@@ -130,6 +148,7 @@ struct NodeSetup {
   std::size_t max_vertices = std::size_t{1} << 22;
   std::shared_ptr<MemoryBudget> budget;  ///< null: no memory bound
   std::shared_ptr<const NodeSampler> sampler;  ///< null: uniform sampling (a leaf)
+  std::shared_ptr<const Steering> steering;    ///< null: straight segments of at most `range`
   /// The root stops at its first solution; nodes below keep growing so that restriction
   /// sampling over their trees eventually covers their whole spaces (completeness).
   bool stop_when_solved = true;
@@ -187,7 +206,8 @@ class NodePlanner {
  private:
   VertexId closestToGoal(double* distance) const;
   /// Goal sample with probability goal_bias, else the node's sampler (uniform at a leaf).
-  void drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const;
+  /// False when the sampler rejected (no sample this iteration).
+  bool drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const;
   void publishSolution(VertexId goal_vertex);
   std::vector<std::vector<double>> pathTo(VertexId v) const;
   /// Books one more vertex against the budget (true when there is none).

@@ -210,6 +210,11 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
   }
   UrdfRobot out;
   Eigen::Vector3d base_offset = Eigen::Vector3d::Zero();
+  // A fixed robot whose root link is a body (no "world" link and first joint): the root joint
+  // the translation replaces is the implicit one that places that body, so it becomes the
+  // model's base offset (the original's fixed KUKA arms, placed by `translation`).
+  const bool implicit_root = base_joints.empty() && urdf->getRoot()->name != "world" && options.root_translation;
+  if (implicit_root) base_offset = *options.root_translation;
   const int translations = base == BaseJoint::Fixed ? 0 : (base == BaseJoint::Planar || base == BaseJoint::PlanarYaw ? 2 : 3);
   for (std::size_t k = 0; k < base_joints.size(); ++k) {
     const auto& j = base_joints[k];
@@ -244,8 +249,10 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
       if (!child) throw UrdfError(where + "joint '" + j->name + "': child link missing");
       collision::Joint joint;
       joint.name = j->name;
+      joint.child_link = j->child_link_name;
       joint.parent_frame = frame;
-      const bool first_of_robot = base_joints.empty() && link == urdf->getRoot() && j == link->child_joints.front();
+      const bool first_of_robot =
+          base_joints.empty() && !implicit_root && link == urdf->getRoot() && j == link->child_joints.front();
       joint.origin = first_of_robot && options.root_translation
                          ? Eigen::Isometry3d(Eigen::Translation3d(*options.root_translation))
                          : toIsometry(j->parent_to_joint_origin_transform);

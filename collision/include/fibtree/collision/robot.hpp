@@ -37,6 +37,7 @@ struct Joint {
   bool driven = false;
   bool angle = false;   ///< the coordinate wraps on SO(2) instead of living in [lower, upper]
   int coordinate = -1;  ///< set by addJoint: index of its coordinate in the robot's state
+  std::string child_link;  ///< name of the frame it creates (the URDF child link), for lookups
 };
 
 struct Link {
@@ -107,6 +108,11 @@ class RobotModel {
   void linkPoses(const double* state, Eigen::Isometry3d* out) const;
   /// World pose of every frame (joints().size() + 1 entries) for a state.
   void framePoses(const double* state, Eigen::Isometry3d* out) const;
+  /// The frame a name denotes: a joint's child link or the joint itself (its child frame), or a
+  /// link (its frame); -1 when there is none.
+  int frameIndex(const std::string& name) const;
+  /// Every name frameIndex() knows, for messages.
+  std::vector<std::string> frameNames() const;
 
  private:
   void updateLinkBounds(Link& link) const;

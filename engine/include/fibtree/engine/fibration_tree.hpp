@@ -4,7 +4,10 @@
 // bundle: the child drops robots or DoFs); two or more children: a parallel fibration (the node
 // is the product of its children). Projections are composed from the spaces' structure: every
 // coordinate of every node is tied to a coordinate of the root state, so projecting, inserting
-// and sampling the fiber are index maps, whatever the space types.
+// and sampling the fiber are index maps, whatever the space types. The exception is a partial
+// edge (connectPartial): its child's coordinates are a nonlinear function of some of the
+// parent's (a PartialMap: forward kinematics down, inverse kinematics up). Such a child and the
+// nodes below it stand on the child's own coordinates (its "anchor") instead of the root's.
 //
 // Threading: immutable after finish(); all const members may be called from any thread.
 #include <memory>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "fibtree/collision/robot.hpp"
+#include "fibtree/engine/partial_map.hpp"
 #include "fibtree/spaces/rng.hpp"
 #include "fibtree/spaces/space.hpp"
 
@@ -22,7 +26,7 @@ enum class FibrationKind {
   None,        ///< a leaf: no fibration below
   Sequential,  ///< one child: fiber bundle A ~ B x F
   Parallel,    ///< several children: A = A1 x ... x AM
-  Partial,     ///< task-space projection whose lifts may be empty (interface reserved)
+  Partial,     ///< one child through a PartialMap (task space): nonlinear project, lifts may fail
 };
 const char* toString(FibrationKind kind);
 
@@ -37,7 +41,9 @@ struct NodeRobot {
   std::string name;
   std::shared_ptr<const collision::RobotModel> model;
   spaces::Space space;         ///< group 0
-  std::vector<int> root_axes;  ///< root storage index of each coordinate of `space`
+  /// Storage index of each coordinate of `space` in the root state, or, below a partial edge,
+  /// in the state of the partial child above it (its anchor).
+  std::vector<int> root_axes;
 };
 
 struct FibrationNode {
@@ -48,7 +54,9 @@ struct FibrationNode {
   // Derived by FibrationTree::finish():
   spaces::Space space;             ///< product of the robots' spaces, group r = robot r
   std::vector<int> state_offsets;  ///< where robot r starts in the node state
-  std::vector<int> root_axes;      ///< root storage index of each node coordinate
+  std::vector<int> root_axes;      ///< anchor storage index of each node coordinate
+  std::shared_ptr<const PartialMap> partial;  ///< set when the edge from the parent is partial
+  int anchor = 0;                  ///< the root, or the nearest partial child at or above
 };
 
 class FibrationTree {
@@ -57,6 +65,9 @@ class FibrationTree {
   int addNode(std::string name, std::vector<NodeRobot> robots);
   /// Declares `child` a base of `parent`; children keep the order of these calls.
   void connect(int parent, int child);
+  /// Declares `child` the image of `map` over some of `parent`'s coordinates (a partial edge).
+  /// The child's robots index its own state (root_axes 0..n-1 in order).
+  void connectPartial(int parent, int child, std::shared_ptr<const PartialMap> map);
   /// Validates and derives the maps. Throws TreeError naming the first problem.
   void finish(spaces::Metric metric);
 
@@ -65,16 +76,23 @@ class FibrationTree {
   const std::vector<FibrationNode>& nodes() const { return nodes_; }
   FibrationKind kindBelow(int node) const;
   bool isLeaf(int node) const { return nodes_[node].children.empty(); }
+  /// The map of the edge into `child` when it is partial, else null.
+  const PartialMap* partialMap(int child) const { return nodes_.at(child).partial.get(); }
+  /// True when some child of `node` hangs on a partial edge.
+  bool hasPartialChild(int node) const;
 
   /// Child coordinate i sits at parent coordinate childAxesInParent(child)[i].
   const std::vector<int>& childAxesInParent(int child) const { return child_in_parent_.at(child); }
   /// Parent coordinates that no child covers (the fiber of a sequential fibration).
   const std::vector<int>& fiberAxes(int node) const { return fiber_axes_.at(node); }
 
-  void project(int child, const double* parent_state, double* child_state) const;
-  /// Writes the child's coordinates into a parent state (the insertion map of Alg. 5).
+  /// Partial edges: false (and NaN coordinates) when the parent state has no image.
+  bool project(int child, const double* parent_state, double* child_state) const;
+  /// Writes the child's coordinates into a parent state (the insertion map of Alg. 5). Index
+  /// edges only: a partial edge lifts through partialMap(child)->lift (throws std::logic_error).
   void insert(int child, const double* child_state, double* parent_state) const;
-  /// Projects a root state down to any node (composing the edges).
+  /// Projects a root state down to any node (composing the edges); NaN coordinates when a
+  /// partial edge on the way has no image.
   std::vector<double> projectFromRoot(int node, const double* root_state) const;
 
   std::string describe() const;  ///< indented text: kinds, dimensions, robots

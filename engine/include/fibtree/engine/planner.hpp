@@ -91,6 +91,10 @@ struct NodeStats {
   std::uint64_t vertices = 0;
   std::uint64_t iterations = 0;
   double first_solution_s = -1.0;  ///< -1: not solved
+  // Partial fibrations: restriction samples lifted through the node's partial edges (IK), and
+  // how many of those lifts failed (each a rejected sample).
+  std::uint64_t lift_attempts = 0;
+  std::uint64_t lift_failures = 0;
 };
 
 struct Result {

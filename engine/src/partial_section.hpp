@@ -1,0 +1,33 @@
+#pragma once
+// Internal: the partial path-section search (spec A.5): follow the child's (TCP) solution path
+// by lifting its waypoints and propagating towards the lifts, depth first along the path.
+#include <vector>
+
+#include "fibtree/engine/fibration_tree.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "node_planner.hpp"
+
+namespace fibtree::engine::detail {
+
+struct PartialSectionSettings {
+  int propagation_attempts = 5;        ///< lifts tried per open state and waypoint
+  double restriction_accuracy = 0.1;   ///< a propagated state must project this close to its waypoint
+  int max_expansions_per_waypoint = 20;  ///< bounds the depth-first search (pops per waypoint)
+};
+
+struct PartialSectionSearch {
+  const FibrationTree& tree;
+  int node;
+  NodePlanner& planner;
+  const NodePlanner& child;
+  spaces::Rng& rng;
+  collision::CollisionContext& ctx;
+  const scheduler::StopToken* stop = nullptr;
+  PartialSectionSettings settings = {};
+
+  /// Runs once when the node starts; true when it reached the node's goal. Every state it
+  /// reaches stays in the node's tree.
+  bool run();
+};
+
+}  // namespace fibtree::engine::detail

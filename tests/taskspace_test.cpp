@@ -1,0 +1,368 @@
+// Partial fibrations: KUKA forward kinematics, the positional Jacobian, position-only IK, the
+// task-space edge in the tree model, Jacobian propagation, and Fibration-RRT on partial edges.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <filesystem>
+#include <numbers>
+
+#include "fibtree/collision/kinematics.hpp"
+#include "fibtree/engine/partial_map.hpp"
+#include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "fibtree/scenarios/urdf.hpp"
+#include "task_steering.hpp"
+#include "test_seed.hpp"
+
+using namespace fibtree;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kTcp = "kuka_arm_7_point";
+
+struct Arm {
+  std::shared_ptr<const collision::RobotModel> model;
+  spaces::Space space;
+  std::shared_ptr<const collision::FrameKinematics> kinematics;
+};
+
+Arm loadArm(bool mobile, const Eigen::Vector3d& translation = Eigen::Vector3d::Zero()) {
+  const fs::path dir = fs::path(FIBTREE_SOURCE_DIR) / "scenarios/data/robots/kuka_lwr";
+  scenarios::UrdfRobotOptions o;
+  o.type_name = mobile ? "MobileKukaRobotTaskSpace" : "KukaRobotTaskSpace";
+  o.dof = mobile ? 10 : 7;
+  if (mobile) {
+    o.angle_coordinates = {2};
+    o.root_translation = Eigen::Vector3d(0, 0, -0.2);
+  } else if (!translation.isZero()) {
+    o.root_translation = translation;
+  }
+  auto urdf = scenarios::loadUrdfRobot((dir / (mobile ? "kuka_endeffector_mobile.urdf" : "kuka_endeffector.urdf")).string(), o);
+  Arm arm;
+  arm.model = urdf.model;
+  arm.space = urdf.model->makeSpace(urdf.lower, urdf.upper, 0);
+  arm.kinematics = std::make_shared<collision::FrameKinematics>(arm.model, arm.space, kTcp);
+  return arm;
+}
+
+}  // namespace
+
+TEST(Kinematics, ToolPointAtZeroJoints) {
+  const Arm fixed = loadArm(false);
+  std::vector<double> q(7, 0.0);
+  EXPECT_TRUE(fixed.kinematics->position(q.data()).isApprox(Eigen::Vector3d(0, 0, 1.229), 1e-12));
+  const Arm mobile = loadArm(true);
+  std::vector<double> m(10, 0.0);
+  EXPECT_TRUE(mobile.kinematics->position(m.data()).isApprox(Eigen::Vector3d(0, 0, 1.029), 1e-12));
+  const Arm shifted = loadArm(false, Eigen::Vector3d(0, -0.15, 0));
+  EXPECT_TRUE(shifted.kinematics->position(q.data()).isApprox(Eigen::Vector3d(0, -0.15, 1.229), 1e-12));
+}
+
+TEST(Kinematics, ToolPointAgreesWithTheLinkChain) {
+  const std::uint64_t seed = fibtree::testing::testSeed(11);
+  spaces::Rng rng(seed);
+  for (bool mobile : {false, true}) {
+    const Arm arm = loadArm(mobile);
+    const auto& links = arm.model->links();
+    const auto point = std::find_if(links.begin(), links.end(), [](const auto& l) { return l.name == kTcp; });
+    ASSERT_NE(point, links.end());
+    std::vector<Eigen::Isometry3d> poses(links.size());
+    std::vector<double> q(static_cast<std::size_t>(arm.space.storageSize()));
+    for (int k = 0; k < 1000; ++k) {
+      arm.space.sampleUniform(rng, q.data());
+      arm.model->linkPoses(q.data(), poses.data());
+      const Eigen::Vector3d chain = poses[static_cast<std::size_t>(point - links.begin())].translation();
+      EXPECT_LT((chain - arm.kinematics->position(q.data())).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(Kinematics, UnknownFrameIsNamed) {
+  const Arm arm = loadArm(false);
+  try {
+    collision::FrameKinematics bad(arm.model, arm.space, "kuka_arm_9_point");
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kuka_arm_9_point"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(kTcp), std::string::npos) << e.what();  // lists the frames it has
+  }
+}
+
+TEST(Kinematics, JacobianMatchesCentralDifferences) {
+  const std::uint64_t seed = fibtree::testing::testSeed(12);
+  spaces::Rng rng(seed);
+  for (bool mobile : {false, true}) {
+    const Arm arm = loadArm(mobile);
+    const int n = arm.space.storageSize();
+    std::vector<double> q(static_cast<std::size_t>(n));
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jac;
+    double worst = 0.0;
+    const double h = 1e-6;
+    for (int k = 0; k < 1000; ++k) {
+      arm.space.sampleUniform(rng, q.data());
+      arm.kinematics->jacobian(q.data(), jac);
+      for (int i = 0; i < n; ++i) {
+        std::vector<double> a = q, b = q;
+        a[static_cast<std::size_t>(i)] += h;
+        b[static_cast<std::size_t>(i)] -= h;
+        const Eigen::Vector3d fd = (arm.kinematics->position(a.data()) - arm.kinematics->position(b.data())) / (2 * h);
+        worst = std::max(worst, (fd - jac.col(i)).cwiseAbs().maxCoeff());
+      }
+    }
+    std::printf("%s arm: worst Jacobian error %.3g\n", mobile ? "mobile" : "fixed", worst);
+    EXPECT_LT(worst, 1e-6);
+  }
+}
+
+TEST(Kinematics, InverseKinematicsRoundTrips) {
+  const std::uint64_t seed = fibtree::testing::testSeed(13);
+  spaces::Rng rng(seed);
+  for (bool mobile : {false, true}) {
+    const Arm arm = loadArm(mobile);
+    const collision::IkSettings ik;
+    std::vector<double> q(static_cast<std::size_t>(arm.space.storageSize())), sol(q.size());
+    collision::IkStats stats;
+    int solved = 0;
+    double worst = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+      arm.space.sampleUniform(rng, q.data());
+      const Eigen::Vector3d target = arm.kinematics->position(q.data());
+      if (!arm.kinematics->solve(target, rng, sol.data(), ik, &stats)) continue;
+      ++solved;
+      worst = std::max(worst, (arm.kinematics->position(sol.data()) - target).cwiseAbs().maxCoeff());
+      EXPECT_TRUE(arm.space.satisfiesBounds(sol.data()));
+    }
+    std::printf("%s arm: %d / 1000 lifts, worst error %.3g m, %.2f restarts and %.1f steps per lift\n",
+                mobile ? "mobile" : "fixed", solved, worst, double(stats.restarts) / 1000, double(stats.iterations) / 1000);
+    EXPECT_GE(solved, 990);
+    EXPECT_LE(worst, ik.tolerance);
+    EXPECT_EQ(stats.lifts, 1000u);
+    EXPECT_EQ(stats.failures, static_cast<std::uint64_t>(1000 - solved));
+  }
+}
+
+TEST(Kinematics, OutOfReachFailsAndIsCounted) {
+  const Arm arm = loadArm(false);
+  spaces::Rng rng(fibtree::testing::testSeed(14));
+  std::vector<double> q(7);
+  collision::IkStats stats;
+  EXPECT_FALSE(arm.kinematics->solve(Eigen::Vector3d(3.2, 0, 0.5), rng, q.data(), {}, &stats));
+  EXPECT_EQ(stats.lifts, 1u);
+  EXPECT_EQ(stats.failures, 1u);
+  EXPECT_EQ(stats.restarts, 10u);
+  EXPECT_LE(stats.iterations, 10u * 501u);
+}
+
+TEST(Kinematics, SameSeedSameLift) {
+  const Arm arm = loadArm(true);
+  std::vector<double> a(10), b(10);
+  spaces::Rng r1(5), r2(5);
+  ASSERT_TRUE(arm.kinematics->solve(Eigen::Vector3d(0.5, 0.3, 0.7), r1, a.data(), {}));
+  ASSERT_TRUE(arm.kinematics->solve(Eigen::Vector3d(0.5, 0.3, 0.7), r2, b.data(), {}));
+  EXPECT_EQ(a, b);
+}
+
+namespace {
+
+// A fixed KUKA arm (no floor: the arm base's cover reaches 1 mm below z = 0) in front of a wall (front face x = 0.425), a bar sticking out of the wall
+// between the start and goal TCPs, and the TCP node on the slab x in [0.39, 0.43] (VerticalMaze's
+// box without the maze). Start and goal are lifted from TCP targets by IK and checked.
+struct WallProblem {
+  engine::Problem problem;
+  Arm arm;
+};
+
+std::vector<double> liftValid(const Arm& arm, const collision::ValidityChecker& checker, const Eigen::Vector3d& tcp,
+                              spaces::Rng& rng) {
+  collision::CollisionContext ctx;
+  std::vector<double> q(static_cast<std::size_t>(arm.space.storageSize()));
+  for (int attempt = 0; attempt < 200; ++attempt)
+    if (arm.kinematics->solve(tcp, rng, q.data(), {}) && checker.isValid(q.data(), ctx)) return q;
+  ADD_FAILURE() << "no valid lift of " << tcp.transpose();
+  return q;
+}
+
+WallProblem wallProblem(bool with_bar) {
+  WallProblem w;
+  w.arm = loadArm(false);
+  auto world = std::make_shared<collision::World>();
+  world->add("wall", collision::Shape::box({0.15, 2.0, 1.5}), Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, 0.75)));
+  if (with_bar)
+    world->add("bar", collision::Shape::box({0.08, 0.1, 0.3}), Eigen::Isometry3d(Eigen::Translation3d(0.41, 0.05, 0.95)));
+  engine::Problem& p = w.problem;
+  p.name = "ArmAtWall";
+  p.world = world;
+  p.space = w.arm.space;
+  p.space.setMetric(spaces::Metric::LInfinity);
+  p.robots.push_back({"Robot1", w.arm.model, w.arm.space, 0, 0});
+  const std::vector<double> lo{0.39, -0.5, 0.0}, hi{0.43, 0.5, 2.0};
+  auto sphere = std::make_shared<const collision::RobotModel>(collision::makeSphereRobot(0.01));
+  engine::FibrationTree tree;
+  std::vector<int> axes(7);
+  for (int i = 0; i < 7; ++i) axes[static_cast<std::size_t>(i)] = i;
+  tree.addNode("Robot1", {{"Robot1", w.arm.model, w.arm.space, axes}});
+  const int tcp = tree.addNode("Robot2", {{"Robot2", sphere, sphere->makeSpace(lo, hi, 0), {0, 1, 2}}});
+  tree.connectPartial(0, tcp, std::make_shared<engine::TaskSpaceMap>(std::vector<engine::TaskArm>{{w.arm.kinematics, 0}}));
+  tree.finish(spaces::Metric::LInfinity);
+  p.tree = tree;
+  spaces::Rng rng(3);
+  const auto checker = p.makeChecker();
+  p.start = liftValid(w.arm, *checker, {0.4, 0.35, 0.95}, rng);
+  p.goal = liftValid(w.arm, *checker, {0.4, -0.25, 0.95}, rng);
+  p.goal_threshold = 0.05;
+  p.validate();
+  return w;
+}
+
+}  // namespace
+
+TEST(PartialEdge, TreeModelProjectsAndLifts) {
+  const WallProblem w = wallProblem(false);
+  const engine::FibrationTree& tree = w.problem.tree;
+  EXPECT_EQ(tree.kindBelow(0), engine::FibrationKind::Partial);
+  EXPECT_TRUE(tree.fiberAxes(0).empty());
+  ASSERT_NE(tree.partialMap(1), nullptr);
+  EXPECT_NE(tree.describe().find("partial"), std::string::npos) << tree.describe();
+  const auto tcp = tree.projectFromRoot(1, w.problem.start.data());
+  EXPECT_TRUE(Eigen::Vector3d(tcp[0], tcp[1], tcp[2]).isApprox(w.arm.kinematics->position(w.problem.start.data()), 1e-12));
+  // project(lift(x)) = x on the TCP node.
+  spaces::Rng rng(fibtree::testing::testSeed(21));
+  std::vector<double> x(3), q(7), back(3);
+  int lifted = 0;
+  for (int k = 0; k < 200; ++k) {
+    tree.node(1).space.sampleUniform(rng, x.data());
+    if (!tree.partialMap(1)->lift(x.data(), rng, q.data())) continue;
+    ++lifted;
+    ASSERT_TRUE(tree.project(1, q.data(), back.data()));
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(back[static_cast<std::size_t>(i)], x[static_cast<std::size_t>(i)], 1e-6);
+  }
+  EXPECT_GT(lifted, 90);  // z in [0, 2]: the upper part of the slab is out of reach
+  // Out of the joint limits: no image.
+  std::vector<double> outside(7, 0.0);
+  outside[1] = 2.0;  // q2 in [-1.5708, 1.5708]
+  EXPECT_FALSE(tree.project(1, outside.data(), back.data()));
+  EXPECT_TRUE(std::isnan(back[0]));
+  EXPECT_THROW(tree.insert(1, x.data(), q.data()), std::logic_error);
+}
+
+TEST(PartialEdge, MixedTreeParallelOverArmsWithPartialChildren) {
+  const Arm a = loadArm(false, {0, -0.15, 0}), b = loadArm(false, {0, 0.15, 0});
+  auto sphere = std::make_shared<const collision::RobotModel>(collision::makeSphereRobot(0.01));
+  const std::vector<double> lo{0.38, -0.5, 0.0}, hi{0.43, 0.5, 2.0};
+  std::vector<int> first(7), second(7);
+  for (int i = 0; i < 7; ++i) {
+    first[static_cast<std::size_t>(i)] = i;
+    second[static_cast<std::size_t>(i)] = 7 + i;
+  }
+  engine::FibrationTree tree;
+  tree.addNode("RobotAll", {{"Robot1", a.model, a.space, first}, {"Robot2", b.model, b.space, second}});
+  const int n1 = tree.addNode("Robot1", {{"Robot1", a.model, a.space, first}});
+  const int n2 = tree.addNode("Robot2", {{"Robot2", b.model, b.space, second}});
+  tree.connect(0, n1);
+  tree.connect(0, n2);
+  const int t1 = tree.addNode("Robot1Tcp", {{"Robot1Tcp", sphere, sphere->makeSpace(lo, hi, 0), {0, 1, 2}}});
+  const int t2 = tree.addNode("Robot2Tcp", {{"Robot2Tcp", sphere, sphere->makeSpace(lo, hi, 0), {0, 1, 2}}});
+  // The arm nodes' coordinates are root coordinates 0..6 and 7..13: each map reads those.
+  tree.connectPartial(n1, t1, std::make_shared<engine::TaskSpaceMap>(std::vector<engine::TaskArm>{{a.kinematics, 0}}));
+  tree.connectPartial(n2, t2, std::make_shared<engine::TaskSpaceMap>(std::vector<engine::TaskArm>{{b.kinematics, 0}}));
+  tree.finish(spaces::Metric::LInfinity);
+  EXPECT_EQ(tree.kindBelow(0), engine::FibrationKind::Parallel);
+  EXPECT_EQ(tree.kindBelow(n1), engine::FibrationKind::Partial);
+  EXPECT_EQ(tree.kindBelow(n2), engine::FibrationKind::Partial);
+  EXPECT_EQ(tree.node(t2).anchor, t2);
+  std::vector<double> root(14, 0.0);
+  root[7 + 1] = 0.5;
+  const auto x2 = tree.projectFromRoot(t2, root.data());
+  EXPECT_TRUE(Eigen::Vector3d(x2[0], x2[1], x2[2]).isApprox(b.kinematics->position(root.data() + 7), 1e-12));
+  const auto x1 = tree.projectFromRoot(t1, root.data());
+  EXPECT_TRUE(Eigen::Vector3d(x1[0], x1[1], x1[2]).isApprox(Eigen::Vector3d(0, -0.15, 1.229), 1e-12));
+}
+
+TEST(PartialEdge, BadPartialEdgesAreRefused) {
+  const Arm a = loadArm(false);
+  auto sphere = std::make_shared<const collision::RobotModel>(collision::makeSphereRobot(0.01));
+  std::vector<int> axes(7);
+  for (int i = 0; i < 7; ++i) axes[static_cast<std::size_t>(i)] = i;
+  auto map = std::make_shared<engine::TaskSpaceMap>(std::vector<engine::TaskArm>{{a.kinematics, 0}});
+  {  // a TCP node of 2 coordinates
+    engine::FibrationTree tree;
+    tree.addNode("Arm", {{"Arm", a.model, a.space, axes}});
+    spaces::Space plane = spaces::Space::realVector(std::vector<double>{0, 0}, std::vector<double>{1, 1});
+    tree.connectPartial(0, tree.addNode("Tcp", {{"Tcp", sphere, plane, {0, 1}}}), map);
+    EXPECT_THROW(tree.finish(spaces::Metric::LInfinity), engine::TreeError);
+  }
+  {  // a map that reads coordinates the parent does not have
+    engine::FibrationTree tree;
+    tree.addNode("Arm", {{"Arm", a.model, a.space, axes}});
+    auto far = std::make_shared<engine::TaskSpaceMap>(std::vector<engine::TaskArm>{{a.kinematics, 3}});
+    const std::vector<double> lo{0, 0, 0}, hi{1, 1, 1};
+    tree.connectPartial(0, tree.addNode("Tcp", {{"Tcp", sphere, sphere->makeSpace(lo, hi, 0), {0, 1, 2}}}), far);
+    EXPECT_THROW(tree.finish(spaces::Metric::LInfinity), engine::TreeError);
+  }
+}
+
+TEST(PartialEdge, PropagationFollowsTheTcpLine) {
+  const WallProblem w = wallProblem(false);
+  const engine::FibrationTree& tree = w.problem.tree;
+  auto map = std::dynamic_pointer_cast<const engine::TaskSpaceMap>(tree.node(1).partial);
+  ASSERT_TRUE(map);
+  // Unobstructed: an empty world, so that every edge can arrive unless a joint limit stops it.
+  auto checker = std::make_shared<collision::ValidityChecker>(tree.node(0).space, std::make_shared<collision::World>(),
+                                                              std::vector<collision::RobotPlacement>{{w.arm.model, 0}}, true);
+  auto motion = std::make_shared<collision::MotionValidator>(checker, 0.001);
+  const engine::detail::TaskSteering steering(map, tree.node(1).space, motion);
+  spaces::Rng rng(fibtree::testing::testSeed(22));
+  collision::CollisionContext ctx;
+  int arrived = 0, edges = 0;
+  std::vector<double> qa(7), qb(7), out;
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::Vector3d xa(0.4, rng.uniform(-0.4, 0.4), rng.uniform(0.6, 1.1));
+    const Eigen::Vector3d xb(0.4, rng.uniform(-0.4, 0.4), rng.uniform(0.6, 1.1));
+    if (!w.arm.kinematics->solve(xa, rng, qa.data(), {}) || !w.arm.kinematics->solve(xb, rng, qb.data(), {})) continue;
+    if (!checker->isValid(qa.data(), ctx)) continue;
+    out.clear();
+    steering.steer(qa.data(), qb.data(), ctx, out);
+    if (out.empty()) continue;
+    ++edges;
+    const std::size_t states = out.size() / 7;
+    const double* prev = qa.data();
+    for (std::size_t s = 0; s < states; ++s) {
+      const double* q = out.data() + 7 * s;
+      const Eigen::Vector3d x = w.arm.kinematics->position(q);
+      // Distance from the segment xa-xb.
+      const Eigen::Vector3d d = xb - xa;
+      const double t = std::clamp((x - xa).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      EXPECT_LT((x - (xa + t * d)).norm(), 0.005) << "edge " << k << " state " << s;
+      EXPECT_TRUE(checker->isValid(q, ctx));
+      EXPECT_TRUE(motion->checkMotion(prev, q, ctx));
+      if (s + 1 < states) {
+        double gap = 0.0;
+        for (int i = 0; i < 7; ++i) gap += (q[i] - prev[i]) * (q[i] - prev[i]);
+        EXPECT_GE(std::sqrt(gap), 0.05 - 1e-12);
+      }
+      prev = q;
+    }
+    if ((w.arm.kinematics->position(prev) - xb).norm() < 1e-3) ++arrived;
+  }
+  std::printf("%d edges, %d arrived within 1 mm\n", edges, arrived);
+  EXPECT_GT(edges, 40);
+  EXPECT_GT(arrived, edges / 2);  // the others stop where a joint would cross its limit
+}
+
+TEST(PartialEdge, FibrationRrtSolvesAnArmAtAWall) {
+  const WallProblem w = wallProblem(true);
+  engine::PlannerSettings s;
+  s.seed = 1;
+  s.threads = 1;
+  s.time_limit_s = 60;
+  const engine::Result r = engine::solve(w.problem, s);
+  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
+  const engine::PathCheck check = engine::checkPath(w.problem, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
+  ASSERT_EQ(r.nodes.size(), 2u);
+  std::printf("time %.2f s, iterations %llu, lifts %llu (failed %llu)\n", r.time_s,
+              static_cast<unsigned long long>(r.iterations), static_cast<unsigned long long>(r.nodes[0].lift_attempts),
+              static_cast<unsigned long long>(r.nodes[0].lift_failures));
+}
