@@ -211,7 +211,9 @@ WallProblem wallProblem(bool with_bar) {
   const auto checker = p.makeChecker();
   p.start = liftValid(w.arm, *checker, {0.4, 0.35, 0.95}, rng);
   p.goal = liftValid(w.arm, *checker, {0.4, -0.25, 0.95}, rng);
-  p.goal_threshold = 0.05;
+  p.goal_threshold = 0.025;  // VerticalMaze's, on the TCP
+  p.goal_map = tree.node(1).partial;
+  p.goal_task = {0.4, -0.25, 0.95};
   p.validate();
   return w;
 }
@@ -354,10 +356,14 @@ TEST(PartialEdge, PropagationFollowsTheTcpLine) {
 TEST(PartialEdge, FibrationRrtSolvesAnArmAtAWall) {
   const WallProblem w = wallProblem(true);
   engine::PlannerSettings s;
-  s.seed = 1;
+  s.seed = getenv("SEED") ? std::strtoull(getenv("SEED"), nullptr, 10) : 1;
   s.threads = 1;
-  s.time_limit_s = 60;
+  s.time_limit_s = getenv("TL") ? atof(getenv("TL")) : 60;
   const engine::Result r = engine::solve(w.problem, s);
+  for (const auto& n : r.nodes)
+    std::printf("node %s: %llu vertices, %llu iterations, solved at %.2f s, lifts %llu failed %llu\n", n.name.c_str(),
+                (unsigned long long)n.vertices, (unsigned long long)n.iterations, n.first_solution_s,
+                (unsigned long long)n.lift_attempts, (unsigned long long)n.lift_failures);
   ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
   const engine::PathCheck check = engine::checkPath(w.problem, r.path);
   EXPECT_TRUE(check.valid) << check.reason;

@@ -178,7 +178,9 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (settings.goal_mode == GoalMode::BottomUp && !children.empty() && !tree.hasPartialChild(i)) {
       // The root must still end in the user's goal region: its liftable region is intersected with it.
       setup.goal = std::make_shared<LiftableGoal>(tree, i, children, goal_state, threshold,
-                                                  i == 0 ? std::shared_ptr<const GoalRegion>(ball) : nullptr);
+                                                  i == 0 ? std::make_shared<ProblemGoal>(problem) : nullptr);
+    } else if (i == 0 && problem.goal_map) {
+      setup.goal = std::make_shared<ProblemGoal>(problem);  // the user's task goal, tested by FK
     } else {
       setup.goal = ball;
     }

@@ -1,10 +1,19 @@
 #include "node_planner.hpp"
 
+#include "fibtree/engine/problem.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 
 namespace fibtree::engine {
+
+ProblemGoal::ProblemGoal(const Problem& problem) : problem_(problem) {}
+bool ProblemGoal::satisfied(const double* q) const { return problem_.inGoal(q); }
+void ProblemGoal::sampleGoal(spaces::Rng&, double* out) const { std::copy(problem_.goal.begin(), problem_.goal.end(), out); }
+double ProblemGoal::distance(const double* q) const {
+  return std::max(0.0, problem_.goalDistance(q) - problem_.goal_threshold);
+}
 
 void PathSnapshot::at(const spaces::Space& space, double s, double* out) const {
   const double total = cumulative.back();

@@ -18,6 +18,8 @@
 
 namespace fibtree::engine {
 
+struct Problem;
+
 /// Makes long motion checks give up once `stop` trips (its deadline included); `stop` must
 /// outlive every check made with the context.
 inline collision::Interrupt interruptOn(const scheduler::StopToken& stop) {
@@ -105,6 +107,18 @@ class BallGoal final : public GoalRegion {
   const spaces::Space& space_;
   std::vector<double> goal_;
   double threshold_;
+};
+
+/// The problem's own goal region (Problem::goalDistance: a ball, or a task goal tested by FK).
+class ProblemGoal final : public GoalRegion {
+ public:
+  ProblemGoal(const Problem& problem);
+  bool satisfied(const double* q) const override;
+  void sampleGoal(spaces::Rng&, double* out) const override;
+  double distance(const double* q) const override;
+
+ private:
+  const Problem& problem_;
 };
 
 /// A published solution: states from start to goal with cumulative lengths, for arc-length sampling.
@@ -227,7 +241,6 @@ class NodePlanner {
   std::size_t fixed_bytes_ = 0, bytes_per_vertex_ = 0;
 };
 
-struct Problem;
 struct Result;
 struct PlannerSettings;
 /// Status, goal distance and path of a root planner that ended unsolved for `reason` (planner.cpp).

@@ -25,7 +25,7 @@ PathCheck checkPath(const Problem& problem, const std::vector<std::vector<double
     out.state = path.front();
     return out;
   }
-  const double goal_distance = space.distance(path.back().data(), problem.goal.data());
+  const double goal_distance = problem.goalDistance(path.back().data());
   if (goal_distance > problem.goal_threshold + kSameState) {
     out.reason = "the path ends " + std::to_string(goal_distance) + " from the goal (threshold " +
                  std::to_string(problem.goal_threshold) + ")";

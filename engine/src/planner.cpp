@@ -180,6 +180,8 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
   try {
     checkSettings(settings);
     problem.validate();
+    if (problem.goal_map && (settings.planner == PlannerKind::OmplRrt || settings.planner == PlannerKind::OmplPrrt))
+      throw std::invalid_argument(std::string(toString(settings.planner)) + " does not take task goals (goal.type: task)");
   } catch (const std::exception& e) {
     result.status = Status::InvalidInput;
     result.message = e.what();
@@ -253,7 +255,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
     NodeSetup setup;
     setup.motion = motion;
     setup.start = problem.start;
-    setup.goal = std::make_shared<BallGoal>(checker->space(), problem.goal, problem.goal_threshold);
+    setup.goal = std::make_shared<ProblemGoal>(problem);
     setup.range = result.range;
     setup.goal_bias = result.goal_bias;
     setup.max_vertices = settings.max_vertices;

@@ -1,6 +1,7 @@
 #include "fibtree/engine/problem.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +12,19 @@ std::shared_ptr<const collision::ValidityChecker> Problem::makeChecker() const {
   placements.reserve(robots.size());
   for (const RobotInstance& r : robots) placements.push_back({r.model, r.state_offset});
   return std::make_shared<collision::ValidityChecker>(space, world, std::move(placements), true);
+}
+
+double Problem::goalDistance(const double* q) const {
+  if (!goal_map) return space.distance(q, goal.data());
+  std::vector<double> image(static_cast<std::size_t>(goal_map->childSize()));
+  if (!goal_map->project(q, image.data())) return std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  for (std::size_t p = 0; p + 2 < image.size(); p += 3) {
+    double d2 = 0.0;
+    for (std::size_t k = p; k < p + 3; ++k) d2 += (image[k] - goal_task[k]) * (image[k] - goal_task[k]);
+    sum += std::sqrt(d2);
+  }
+  return sum;
 }
 
 FibrationTree Problem::rootOnlyTree() const {
@@ -55,6 +69,14 @@ void Problem::validate() const {
   for (const RobotInstance& r : robots)
     if (!r.model || r.state_offset < 0 || r.state_offset + r.space.storageSize() > space.storageSize())
       throw std::invalid_argument("problem: robot " + r.name + " is not placed inside the root state");
+  if (goal_map) {
+    if (static_cast<int>(goal_task.size()) != goal_map->childSize() || goal_map->childSize() % 3 != 0)
+      throw std::invalid_argument("problem: the task goal has the wrong size for its map");
+    for (int a : goal_map->parentAxes())
+      if (a < 0 || a >= space.storageSize()) throw std::invalid_argument("problem: the task goal's map reads outside the root state");
+    if (!inGoal(goal.data()))
+      throw std::invalid_argument("problem: the lifted goal state is not in its task goal region");
+  }
   if (tree.size() > 0 && tree.node(0).space.storageSize() != space.storageSize())
     throw std::invalid_argument("problem: the fibration tree's root does not match the root space");
 }

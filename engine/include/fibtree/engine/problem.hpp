@@ -46,6 +46,17 @@ struct Problem {
   /// planner_settings of the scenario, by fibtree planner name ("fibration-rrt", "rrt", ...).
   std::map<std::string, ScenarioPlannerOverrides> planner_overrides;
 
+  // Task goals (`goal.type: task`): when goal_map is set, the goal region is the set of root
+  // states whose image under goal_map lies within goal_threshold of goal_task (summed Euclidean
+  // distance over the map's 3-D points, one per arm); `goal` is one lifted member of it.
+  std::shared_ptr<const PartialMap> goal_map;
+  std::vector<double> goal_task;
+
+  /// How far a root state is from the goal: the metric distance to `goal`, or for a task goal the
+  /// summed TCP distance to goal_task (infinite when the state has no image).
+  double goalDistance(const double* q) const;
+  bool inGoal(const double* q) const { return goalDistance(q) <= goal_threshold; }
+
   /// The validity checker for the root space (all robots, pairwise contacts on): exact geometry.
   std::shared_ptr<const collision::ValidityChecker> makeChecker() const;
   /// A root-only tree over the problem's robots.
