@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "fibtree/collision/kinematics.hpp"
+#include "fibtree/engine/partial_map.hpp"
 #include "fibtree/scenarios/urdf.hpp"
 #include "urdf_import.hpp"
 
@@ -98,6 +100,9 @@ class Reader {
 
 Eigen::Vector3d vec3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
 
+// The TCP of the original's KUKA arms: the tool point at the end of the stick.
+constexpr const char* kTaskFrame = "kuka_arm_7_point";
+
 Eigen::Isometry3d translation(const Eigen::Vector3d& t) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = t;
@@ -164,6 +169,7 @@ struct AtomicRobot {
   std::string key;
   std::shared_ptr<const collision::RobotModel> model;
   spaces::Space space;  // group 0
+  std::vector<double> tcp_lower, tcp_upper;  // a task-space arm's TCP box (tcp_*_limits), if given
 };
 
 struct RobotEntry {
@@ -196,6 +202,9 @@ const std::vector<UrdfClass>& urdfClasses() {
       {"LiftTruckRobot", "robots/lifttruck.urdf", 3, -0.15, {2}, {}, true},
       {"MobileKukaRobot", "robots/kuka_lwr/kuka_endeffector_mobile.urdf", 10, -0.2, {2}, {}, true},
       {"MobileKukaBase", "robots/kuka_lwr/kuka_mobile_base_only.urdf", 2, -0.2, {}, {}, true},
+      // Task-space arms: the same chains; their TCP (kuka_arm_7_point) is what ProjectionTaskSpace maps to.
+      {"KukaRobotTaskSpace", "robots/kuka_lwr/kuka_endeffector.urdf", 7, std::nullopt, {}, {}, true},
+      {"MobileKukaRobotTaskSpace", "robots/kuka_lwr/kuka_endeffector_mobile.urdf", 10, -0.2, {2}, {}, true},
   };
   return classes;
 }
@@ -259,7 +268,7 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
     yaml_limits = it->yaml_limits;
   }
   const int dims = model->translationDims();
-  const bool from_yaml = yaml_limits && (default_lower.empty() || r.has("lower_limits") || r.has("upper_limits"));
+  const bool from_yaml = yaml_limits && dims > 0 && (default_lower.empty() || r.has("lower_limits") || r.has("upper_limits"));
   const auto lower = from_yaml ? r.numbers("lower_limits", dims) : default_lower;
   const auto upper = from_yaml ? r.numbers("upper_limits", dims) : default_upper;
   for (int i = 0; i < dims; ++i) {
@@ -267,7 +276,13 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
     // The extent sets the motion-check step (0.1 %): an overflowing one would check end states only.
     if (!std::isfinite(upper[i] - lower[i])) r.fail("upper_limits", "the limits are too far apart (their difference overflows)");
   }
-  AtomicRobot robot{key, model, model->makeSpace(lower, upper, 0)};
+  AtomicRobot robot{key, model, model->makeSpace(lower, upper, 0), {}, {}};
+  if (r.has("tcp_lower_limits") || r.has("tcp_upper_limits")) {
+    robot.tcp_lower = r.numbers("tcp_lower_limits", 3);
+    robot.tcp_upper = r.numbers("tcp_upper_limits", 3);
+    for (int i = 0; i < 3; ++i)
+      if (!(robot.tcp_lower[i] < robot.tcp_upper[i])) r.fail("tcp_upper_limits", "each upper limit must exceed its lower limit");
+  }
   return robot;
 }
 
@@ -448,6 +463,33 @@ void addDropEdge(const Reader& root, const std::map<std::string, RobotEntry>& en
   node_of[child.key] = child_node;
 }
 
+// ProjectionTaskSpace: a partial edge from a node of one arm onto a SphereRobot node standing for
+// the arm's TCP (forward kinematics down, inverse kinematics up).
+void addTaskEdge(const Reader& root, const std::map<std::string, RobotEntry>& entries, const std::string& field,
+                 const std::string& frame, engine::FibrationTree& tree, int parent_node, const RobotEntry& parent,
+                 const RobotEntry& child, std::map<std::string, int>& node_of) {
+  if (node_of.count(child.key))
+    throw ScenarioError(root.file(), field + ".connection", "robot " + child.key + " already is a node of the tree");
+  const engine::FibrationNode& node = tree.node(parent_node);
+  if (parent.composite || node.robots.size() != 1)
+    throw ScenarioError(root.file(), field + ".connection", "the arm " + parent.key + " must be a single robot (one arm per task-space edge)");
+  if (node.anchor != 0)
+    throw ScenarioError(root.file(), field + ".connection", "robot " + parent.key + " is itself below a task-space edge");
+  if (child.composite || child.atomic.model->typeName() != "SphereRobot")
+    throw ScenarioError(root.file(), field + ".connection", "the TCP robot " + child.key + " must be a SphereRobot");
+  std::shared_ptr<const collision::FrameKinematics> kinematics;
+  try {
+    kinematics = std::make_shared<collision::FrameKinematics>(node.robots[0].model, node.robots[0].space, frame);
+  } catch (const std::invalid_argument& err) {
+    throw ScenarioError(root.file(), field + (frame == kTaskFrame ? ".connection" : ".frame"), err.what());
+  }
+  (void)entries;
+  const int child_node = tree.addNode(child.key, {{child.key, child.atomic.model, child.atomic.space, {0, 1, 2}}});
+  tree.connectPartial(parent_node, child_node,
+                      std::make_shared<engine::TaskSpaceMap>(std::vector<engine::TaskArm>{{kinematics, 0}}));
+  node_of[child.key] = child_node;
+}
+
 // The `projections` section as a fibration tree, read as the original front-end reads it:
 // ProjectionMultiRobot with one child is a sequential fibration onto the parent's member of that
 // name (or the first member of the same type and size); with two or more children, child k is the
@@ -462,6 +504,7 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
     std::string field, parent;
     std::vector<std::string> children;
     const DropRule* drop = nullptr;  ///< set for the projections that drop DoFs of a robot
+    std::string task_frame;          ///< set for ProjectionTaskSpace: the frame the child stands for
   };
   std::vector<Edge> edges;
   for (auto it = projections.begin(); it != projections.end(); ++it) {
@@ -480,6 +523,12 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       if (c.size() != 2) r.fail("connection", "expected [parent, child]");
       e.parent = c[0];
       e.children = {c[1]};
+    } else if (type == "ProjectionTaskSpace") {
+      const auto c = r.strings("connection");
+      if (c.size() != 2) r.fail("connection", "expected [arm, tcp]");
+      e.parent = c[0];
+      e.children = {c[1]};
+      e.task_frame = r.has("frame") ? r.text("frame") : std::string(kTaskFrame);
     } else if (const DropRule* rule = findDropRule(type)) {
       const auto c = r.strings("connection");
       if (c.size() != 2) r.fail("connection", "expected [parent, child]");
@@ -487,7 +536,7 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       e.children = {c[1]};
       e.drop = rule;
     } else {
-      std::string known = "ProjectionMultiRobot, ProjectionSubspace";
+      std::string known = "ProjectionMultiRobot, ProjectionSubspace, ProjectionTaskSpace";
       for (const auto& rule : dropRules()) known += std::string(", ") + rule.name;
       r.fail("name", "projection type '" + type + "' is not supported by this build (known: " + known + ")");
     }
@@ -505,6 +554,12 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       const Edge& e = edges[i];
       const RobotEntry& parent = entries.at(e.parent);
       const int parent_node = node_of.at(e.parent);
+      if (!e.task_frame.empty()) {
+        addTaskEdge(root, entries, e.field, e.task_frame, tree, parent_node, parent, entries.at(e.children[0]), node_of);
+        done[i] = true;
+        progress = true;
+        continue;
+      }
       if (e.drop) {
         addDropEdge(root, entries, e.field, *e.drop, tree, parent_node, parent, entries.at(e.children[0]), node_of);
         done[i] = true;
@@ -584,7 +639,7 @@ std::vector<double> readJointConfig(const Reader& problem, const std::string& wh
   const Reader r = problem.child(which);
   if (!problem.has(which)) problem.fail(which, "missing required field");
   const std::string type = r.has("type") ? r.text("type") : "joint";
-  if (type != "joint") r.fail("type", "'" + type + "' " + which + "s need task-space support, which this build does not have yet");
+  if (type != "joint") r.fail("type", "unknown " + which + " type '" + type + "' (known: joint, task)");
   const auto config = r.numbers("config");
   if (static_cast<int>(config.size()) != p.space.dof())
     r.fail("config", "has " + std::to_string(config.size()) + " values, the root robot has " +
@@ -599,6 +654,92 @@ std::vector<double> readJointConfig(const Reader& problem, const std::string& wh
     r.fail("config", "is outside the bounds");
   }
   return state;
+}
+
+bool isTaskConfig(const Reader& problem, const std::string& which) {
+  const Reader r = problem.child(which);
+  return problem.has(which) && r.has("type") && r.text("type") == "task";
+}
+
+// `type: task`: TCP targets of the tree's TCP robots, lifted to one valid root state (the
+// original's ComputeValidTotalState: up to max_iterations attempts, each lifting every TCP by IK
+// and checking the whole root state). The lift is seeded, so a scenario loads the same every time.
+struct TaskTargets {
+  std::vector<double> state;
+  std::shared_ptr<const engine::TaskSpaceMap> map;  ///< all lifted arms, at their root offsets
+  std::vector<double> targets;                      ///< their TCP targets, 3 per arm
+};
+
+TaskTargets liftTask(const Reader& problem, const std::string& which, const Problem& p, std::uint64_t seed) {
+  const Reader r = problem.child(which);
+  const YAML::Node node = problem.node()[which];
+  const std::set<std::string> skip{"type", "time", "threshold", "max_iterations"};
+  std::vector<engine::TaskArm> arms;
+  TaskTargets out;
+  std::vector<std::pair<int, std::vector<double>>> lifts;  // partial child node, its target
+  std::set<int> given;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    if (skip.count(key)) continue;
+    const Reader robot = r.child(key);
+    int child = -1;
+    for (int i = 1; i < p.tree.size(); ++i)
+      if (p.tree.node(i).name == key && p.tree.partialMap(i)) child = i;
+    if (child < 0) r.fail(key, "robot " + key + " is not the TCP robot of a task-space projection (ProjectionTaskSpace)");
+    const auto target = robot.numbers("config", 3);
+    const auto& space = p.tree.node(child).space;
+    for (int k = 0; k < 3; ++k)
+      if (!(target[k] >= space.lowerBound(k) && target[k] <= space.upperBound(k)))
+        robot.fail("config", "value " + std::to_string(k) + " (" + std::to_string(target[k]) + ") is outside " + key +
+                                 "'s limits [" + std::to_string(space.lowerBound(k)) + ", " + std::to_string(space.upperBound(k)) + "]");
+    const auto* task = dynamic_cast<const engine::TaskSpaceMap*>(p.tree.partialMap(child));
+    const engine::FibrationNode& arm_node = p.tree.node(p.tree.node(child).parent);
+    for (const engine::TaskArm& a : task->arms())
+      arms.push_back({a.kinematics, arm_node.root_axes[static_cast<std::size_t>(a.parent_offset)]});
+    out.targets.insert(out.targets.end(), target.begin(), target.end());
+    lifts.push_back({child, target});
+    given.insert(child);
+  }
+  for (int i = 1; i < p.tree.size(); ++i)
+    if (p.tree.partialMap(i) && !given.count(i)) r.fail(p.tree.node(i).name, "missing: every TCP robot needs a target");
+  const int attempts = static_cast<int>(r.number("max_iterations", 100));
+  if (attempts < 1) r.fail("max_iterations", "must be >= 1");
+  out.map = std::make_shared<engine::TaskSpaceMap>(arms);
+  const auto checker = p.makeChecker();
+  collision::CollisionContext ctx;
+  spaces::Rng rng(seed);
+  std::vector<double> q(static_cast<std::size_t>(p.space.storageSize()));
+  int ik_failed = 0;
+  std::string last_why;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    p.space.sampleUniform(rng, q.data());
+    bool lifted = true;
+    for (const auto& [child, target] : lifts) {
+      const int parent = p.tree.node(child).parent;
+      std::vector<double> arm = p.tree.projectFromRoot(parent, q.data());
+      if (!p.tree.partialMap(child)->lift(target.data(), rng, arm.data())) {
+        lifted = false;
+        break;
+      }
+      const auto& axes = p.tree.node(parent).root_axes;
+      for (std::size_t k = 0; k < axes.size(); ++k) q[static_cast<std::size_t>(axes[k])] = arm[k];
+    }
+    if (!lifted) {
+      ++ik_failed;
+      continue;
+    }
+    last_why = checker->explainInvalid(q.data());
+    if (last_why.empty()) {
+      out.state = q;
+      return out;
+    }
+  }
+  if (ik_failed == attempts)
+    problem.fail(which, "no lift reaches the TCP targets (inverse kinematics failed in all " + std::to_string(attempts) +
+                   " attempts): out of reach");
+  problem.fail(which, "every lift of the TCP targets in " + std::to_string(attempts) + " attempts is invalid (" +
+                 std::to_string(attempts - ik_failed) + " IK solutions, the last: " + last_why + ")");
+  return out;
 }
 
 void loadPlannerSettings(const Reader& root, Problem& problem) {
@@ -669,13 +810,21 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
 
   if (!root.has("problem")) root.fail("problem", "missing required field");
   const Reader problem = root.child("problem");
-  p.start = readJointConfig(problem, "start", p);
-  p.goal = readJointConfig(problem, "goal", p);
+  const bool task_start = isTaskConfig(problem, "start"), task_goal = isTaskConfig(problem, "goal");
+  if (!task_start) p.start = readJointConfig(problem, "start", p);
+  if (!task_goal) p.goal = readJointConfig(problem, "goal", p);
   const Reader goal = problem.child("goal");
   p.goal_threshold = goal.number("threshold", 0.0);
   if (!(p.goal_threshold >= 0)) goal.fail("threshold", "must be >= 0");
   loadPlannerSettings(root, p);
   p.tree = loadProjections(root, entries, p, root_key);
+  if (task_start) p.start = liftTask(problem, "start", p, 1).state;
+  if (task_goal) {
+    TaskTargets lifted = liftTask(problem, "goal", p, 2);
+    p.goal = std::move(lifted.state);
+    p.goal_map = std::move(lifted.map);
+    p.goal_task = std::move(lifted.targets);
+  }
 
   // Start and goal must be valid states: name the field and what is wrong.
   const auto checker = p.makeChecker();
