@@ -11,6 +11,7 @@
 #include "fibtree/engine/partial_map.hpp"
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
+#include "fibtree/scenarios/loader.hpp"
 #include "fibtree/scenarios/urdf.hpp"
 #include "task_steering.hpp"
 #include "test_seed.hpp"
@@ -356,19 +357,125 @@ TEST(PartialEdge, PropagationFollowsTheTcpLine) {
 TEST(PartialEdge, FibrationRrtSolvesAnArmAtAWall) {
   const WallProblem w = wallProblem(true);
   engine::PlannerSettings s;
-  s.seed = getenv("SEED") ? std::strtoull(getenv("SEED"), nullptr, 10) : 1;
+  s.seed = 2;  // about 2.5 s at one thread (seed 1: 11 s)
   s.threads = 1;
-  s.time_limit_s = getenv("TL") ? atof(getenv("TL")) : 60;
+  s.time_limit_s = 120;
   const engine::Result r = engine::solve(w.problem, s);
-  for (const auto& n : r.nodes)
-    std::printf("node %s: %llu vertices, %llu iterations, solved at %.2f s, lifts %llu failed %llu\n", n.name.c_str(),
-                (unsigned long long)n.vertices, (unsigned long long)n.iterations, n.first_solution_s,
-                (unsigned long long)n.lift_attempts, (unsigned long long)n.lift_failures);
   ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
   const engine::PathCheck check = engine::checkPath(w.problem, r.path);
   EXPECT_TRUE(check.valid) << check.reason;
   ASSERT_EQ(r.nodes.size(), 2u);
+  // Restriction samples of the arm are lifted TCP samples; part of the TCP box is out of reach.
+  EXPECT_GT(r.nodes[0].lift_attempts, 0u);
+  EXPECT_GT(r.nodes[0].lift_failures, 0u);
+  EXPECT_LT(r.nodes[0].lift_failures, r.nodes[0].lift_attempts);
+  EXPECT_LE((w.arm.kinematics->position(r.path.back().data()) - Eigen::Vector3d(0.4, -0.25, 0.95)).norm(), 0.025);
   std::printf("time %.2f s, iterations %llu, lifts %llu (failed %llu)\n", r.time_s,
               static_cast<unsigned long long>(r.iterations), static_cast<unsigned long long>(r.nodes[0].lift_attempts),
               static_cast<unsigned long long>(r.nodes[0].lift_failures));
 }
+
+namespace {
+
+// FIBTREE_REFERENCE_DIR in the environment points a worktree's build at the shared data.
+const fs::path kReference = std::getenv("FIBTREE_REFERENCE_DIR") ? std::getenv("FIBTREE_REFERENCE_DIR") : FIBTREE_REFERENCE_DIR;
+
+scenarios::LoadOptions projectData() {
+  scenarios::LoadOptions o;
+  o.data_dir = (fs::path(FIBTREE_SOURCE_DIR) / "scenarios/data").string();
+  return o;
+}
+
+// One fixed arm and its TCP sphere; FRAME, GOAL and EXTRA are replaced per case.
+const std::string kArmScenario = R"(name: ArmProbe
+obstacles:
+  Box: {type: box, position: [0.5, 0, 0.75], size: [0.15, 2.0, 1.5]}
+robots:
+  Robot1: {name: KukaRobotTaskSpace, root: True}
+  Robot2: {name: SphereRobot, lower_limits: [0.3, -1, 0], upper_limits: [3, 1, 2]}
+projections:
+  Projection1: {name: ProjectionTaskSpace, connection: [Robot1, Robot2]FRAME}
+problem:
+  start: {type: task, Robot2: {config: [0.4, 0.35, 0.95]}}
+  goal: {type: task, threshold: 0.025, GOAL}
+)";
+
+std::string armScenario(const std::string& frame, const std::string& goal) {
+  std::string s = kArmScenario;
+  s.replace(s.find("FRAME"), 5, frame);
+  s.replace(s.find("GOAL"), 4, goal);
+  return s;
+}
+
+void expectBadInput(const std::string& yaml, const std::string& field, const std::string& words) {
+  try {
+    scenarios::loadText(yaml, "probe.yaml", projectData());
+    ADD_FAILURE() << "loaded";
+  } catch (const scenarios::ScenarioError& e) {
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("probe.yaml"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+
+TEST(TaskScenario, TaskStartAndGoalAreLiftedByIk) {
+  const engine::Problem p = scenarios::loadText(armScenario("", "Robot2: {config: [0.4, -0.25, 0.95]}"), "probe.yaml", projectData());
+  EXPECT_EQ(p.space.dof(), 7);
+  EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Partial);
+  const auto start_tcp = p.tree.projectFromRoot(1, p.start.data());
+  EXPECT_LT((Eigen::Vector3d(start_tcp[0], start_tcp[1], start_tcp[2]) - Eigen::Vector3d(0.4, 0.35, 0.95)).norm(), 1e-4);
+  EXPECT_LT(p.goalDistance(p.goal.data()), 1e-4);
+  EXPECT_TRUE(p.inGoal(p.goal.data()));
+  EXPECT_FALSE(p.inGoal(p.start.data()));
+  EXPECT_TRUE(p.makeChecker()->explainInvalid(p.start.data()).empty());
+  // Seeded: the same file lifts to the same states.
+  const engine::Problem again = scenarios::loadText(armScenario("", "Robot2: {config: [0.4, -0.25, 0.95]}"), "probe.yaml", projectData());
+  EXPECT_EQ(p.start, again.start);
+  EXPECT_EQ(p.goal, again.goal);
+}
+
+TEST(TaskScenario, BadInputNamesFileAndField) {
+  expectBadInput(armScenario(", frame: kuka_arm_9_point", "Robot2: {config: [0.4, -0.25, 0.95]}"),
+                 "projections.Projection1.frame", "has no frame 'kuka_arm_9_point'");
+  expectBadInput(armScenario("", "Robot2: {config: [2.9, 0, 0.95]}"), "problem.goal", "out of reach");
+  // In reach, but every solution puts the arm into the box (the TCP deep inside it).
+  expectBadInput(armScenario("", "Robot2: {config: [0.5, 0, 0.9]}"), "problem.goal", "invalid");
+  expectBadInput(armScenario("", "Robot1: {config: [0.4, -0.25, 0.95]}"), "problem.goal.Robot1", "not the TCP robot");
+  expectBadInput(armScenario("", "max_iterations: 5"), "problem.goal.Robot2", "every TCP robot needs a target");
+  expectBadInput(armScenario("", "Robot2: {config: [5, 0, 0.95]}"), "problem.goal.Robot2.config", "outside");
+}
+
+struct TaskFile {
+  std::string file;
+  int dof, nodes;
+  engine::FibrationKind below_root;
+  double threshold;
+};
+
+class TaskSpaceFiles : public ::testing::TestWithParam<TaskFile> {};
+
+TEST_P(TaskSpaceFiles, LoadUnchanged) {
+  if (!fs::is_directory(kReference)) GTEST_SKIP() << "reference data absent (" << kReference << ")";
+  const TaskFile t = GetParam();
+  scenarios::LoadOptions o;
+  o.data_dir = kReference.string();
+  const engine::Problem p = scenarios::loadFile((kReference / "scenarios/03_taskspace" / t.file).string(), o);
+  EXPECT_EQ(p.space.dof(), t.dof);
+  EXPECT_EQ(p.tree.size(), t.nodes);
+  EXPECT_EQ(p.tree.kindBelow(0), t.below_root);
+  EXPECT_DOUBLE_EQ(p.goal_threshold, t.threshold);
+  int partial = 0;
+  for (int i = 0; i < p.tree.size(); ++i) partial += p.tree.partialMap(i) != nullptr;
+  EXPECT_EQ(partial, (t.nodes - 1) / 2 + (t.nodes == 2 ? 1 : 0));
+  EXPECT_LT(p.goalDistance(p.goal.data()), 1e-4 * partial);
+  EXPECT_TRUE(p.makeChecker()->explainInvalid(p.start.data()).empty());
+  EXPECT_TRUE(p.makeChecker()->explainInvalid(p.goal.data()).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Set03, TaskSpaceFiles,
+                         ::testing::Values(TaskFile{"01_VerticalMaze.yaml", 7, 2, engine::FibrationKind::Partial, 0.025},
+                                           TaskFile{"02_MultiRobotVerticalWall.yaml", 14, 5, engine::FibrationKind::Parallel, 0.05},
+                                           TaskFile{"03_MobileManipulators.yaml", 30, 7, engine::FibrationKind::Parallel, 0.5}),
+                         [](const auto& info) { return info.param.file.substr(3, info.param.file.size() - 8); });

@@ -181,6 +181,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
                                                   i == 0 ? std::make_shared<ProblemGoal>(problem) : nullptr);
     } else if (i == 0 && problem.goal_map) {
       setup.goal = std::make_shared<ProblemGoal>(problem);  // the user's task goal, tested by FK
+    } else if (i != 0 && tree.kindBelow(i) == FibrationKind::Partial) {
+      const int child = node.children[0];  // a TCP target, not one of its IK solutions
+      setup.goal = std::make_shared<TaskGoal>(tree.node(child).partial, tree.projectFromRoot(child, problem.goal.data()),
+                                              goal_state, threshold);
     } else {
       setup.goal = ball;
     }

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace fibtree::engine::detail {
@@ -166,6 +167,18 @@ void TaskSteering::steer(const double* from, const double* to, collision::Collis
     last = state;
     have_pending = false;
   }
+}
+
+double TaskGoal::tcpDistance(const double* q) const {
+  std::vector<double> image(target_.size());
+  if (!map_->project(q, image.data())) return std::numeric_limits<double>::infinity();
+  double sum = 0.0;
+  for (std::size_t p = 0; p + 2 < image.size(); p += 3) {
+    double d2 = 0.0;
+    for (std::size_t k = p; k < p + 3; ++k) d2 += (image[k] - target_[k]) * (image[k] - target_[k]);
+    sum += std::sqrt(d2);
+  }
+  return sum;
 }
 
 PartialRestrictionSampler::PartialRestrictionSampler(const FibrationTree& tree, int node,

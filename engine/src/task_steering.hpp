@@ -51,6 +51,25 @@ class TaskSteering final : public Steering {
   PropagationSettings settings_;
 };
 
+/// The goal of a node below the root whose child is a task-space image: the TCP target (the
+/// child's projected goal) within `threshold`, summed Euclidean over the arms; a joint-space ball
+/// around one lifted goal would ask for one IK solution out of a continuum.
+class TaskGoal final : public GoalRegion {
+ public:
+  TaskGoal(std::shared_ptr<const PartialMap> map, std::vector<double> target, std::vector<double> reference,
+           double threshold)
+      : map_(std::move(map)), target_(std::move(target)), reference_(std::move(reference)), threshold_(threshold) {}
+  bool satisfied(const double* q) const override { return tcpDistance(q) <= threshold_; }
+  void sampleGoal(spaces::Rng&, double* out) const override { std::copy(reference_.begin(), reference_.end(), out); }
+  double distance(const double* q) const override { return std::max(0.0, tcpDistance(q) - threshold_); }
+
+ private:
+  double tcpDistance(const double* q) const;
+  std::shared_ptr<const PartialMap> map_;
+  std::vector<double> target_, reference_;
+  double threshold_;
+};
+
 /// Restriction sampling for a node with partial children (Alg. 5 through the lift): each child's
 /// sample comes from its tree or path as usual, then index children are inserted and partial
 /// ones lifted by their map; a failed lift rejects the sample (counted here).
