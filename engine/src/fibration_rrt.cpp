@@ -131,13 +131,32 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
   }
 }
 
-// A node whose one child is a task-space image extends by Jacobian propagation (spec A.4).
+// Nodes over task-space arms extend by Jacobian propagation (spec A.4): a node whose one child is
+// a task-space image, or a node over several such arm nodes (each arm driven along its own TCP
+// line, zipped by progress; the node's checker sees the arms' contacts).
 void addTaskSteering(const FibrationTree& tree, int node, const std::shared_ptr<const collision::MotionValidator>& motion,
                      NodeSetup& setup) {
-  if (tree.kindBelow(node) != FibrationKind::Partial) return;
-  const int child = tree.node(node).children[0];
-  if (auto map = std::dynamic_pointer_cast<const TaskSpaceMap>(tree.node(child).partial))
-    setup.steering = std::make_shared<TaskSteering>(std::move(map), tree.node(child).space, motion);
+  std::vector<TaskArm> arms;
+  spaces::Space boxes;
+  const auto& axes = tree.node(node).root_axes;
+  auto take = [&](int arm_node, int tcp_node) {
+    const auto map = std::dynamic_pointer_cast<const TaskSpaceMap>(tree.node(tcp_node).partial);
+    if (!map) return;
+    for (const TaskArm& arm : map->arms()) {
+      const int axis = tree.node(arm_node).root_axes[static_cast<std::size_t>(arm.parent_offset)];
+      const auto at = std::find(axes.begin(), axes.end(), axis);
+      arms.push_back({arm.kinematics, static_cast<int>(at - axes.begin())});
+    }
+    boxes.append(tree.node(tcp_node).space);
+  };
+  if (tree.kindBelow(node) == FibrationKind::Partial) {
+    take(node, tree.node(node).children[0]);
+  } else {
+    for (int c : tree.node(node).children)
+      if (tree.kindBelow(c) == FibrationKind::Partial && tree.node(c).anchor == tree.node(node).anchor)
+        take(c, tree.node(c).children[0]);
+  }
+  if (!arms.empty()) setup.steering = std::make_shared<TaskSteering>(std::make_shared<TaskSpaceMap>(std::move(arms)), boxes, motion);
 }
 
 scheduler::QuantumSizer makeSizer(const FibrationTree& tree, const PlannerSettings& settings) {
@@ -203,6 +222,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       addTaskSteering(tree, i, motion, setup);
     } else if (!children.empty()) {
       setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+      addTaskSteering(tree, i, motion, setup);
     }
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }

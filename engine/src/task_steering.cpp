@@ -25,9 +25,9 @@ double difference(double to, double from, bool wraps) {
 
 }  // namespace
 
-TaskSteering::TaskSteering(std::shared_ptr<const TaskSpaceMap> map, const spaces::Space& child_space,
+TaskSteering::TaskSteering(std::shared_ptr<const TaskSpaceMap> map, spaces::Space tcp_boxes,
                            std::shared_ptr<const collision::MotionValidator> motion, PropagationSettings settings)
-    : map_(std::move(map)), child_space_(child_space), motion_(std::move(motion)), settings_(settings) {}
+    : map_(std::move(map)), child_space_(std::move(tcp_boxes)), motion_(std::move(motion)), settings_(settings) {}
 
 std::vector<std::vector<double>> TaskSteering::controller(std::size_t arm, const double* q_a, const double* q_b) const {
   const collision::FrameKinematics& kin = *map_->arms()[arm].kinematics;

@@ -34,7 +34,7 @@ struct PropagationSettings {
 /// child's box widened by tcp_tolerance. Coordinates outside the arms move linearly.
 class TaskSteering final : public Steering {
  public:
-  TaskSteering(std::shared_ptr<const TaskSpaceMap> map, const spaces::Space& child_space,
+  TaskSteering(std::shared_ptr<const TaskSpaceMap> map, spaces::Space tcp_boxes,
                std::shared_ptr<const collision::MotionValidator> motion, PropagationSettings settings = {});
   void steer(const double* from, const double* to, collision::CollisionContext& ctx,
              std::vector<double>& out) const override;
@@ -46,7 +46,7 @@ class TaskSteering final : public Steering {
   bool tcpInBox(const double* node_state) const;
 
   std::shared_ptr<const TaskSpaceMap> map_;
-  const spaces::Space& child_space_;
+  spaces::Space child_space_;  ///< the TCP boxes, 3 coordinates per arm
   std::shared_ptr<const collision::MotionValidator> motion_;
   PropagationSettings settings_;
 };
