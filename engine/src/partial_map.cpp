@@ -1,6 +1,8 @@
 #include "fibtree/engine/partial_map.hpp"
 
+#include <algorithm>
 #include <stdexcept>
+#include <vector>
 
 namespace fibtree::engine {
 
@@ -29,6 +31,19 @@ bool TaskSpaceMap::lift(const double* child, spaces::Rng& rng, double* parent) c
     ok = arms_[a].kinematics->solve(target, rng, parent + arms_[a].parent_offset, ik_);
   }
   return ok;
+}
+
+bool TaskSpaceMap::liftNear(const double* child, spaces::Rng& rng, double* parent) const {
+  std::vector<double> hint(parent, parent + (parent_axes_.empty() ? 0 : parent_axes_.back() + 1));
+  bool ok = true;
+  for (std::size_t a = 0; a < arms_.size() && ok; ++a) {
+    const Eigen::Vector3d target(child[3 * a], child[3 * a + 1], child[3 * a + 2]);
+    double* q = parent + arms_[a].parent_offset;
+    ok = arms_[a].kinematics->solveFrom(target, q, ik_);
+  }
+  if (ok) return true;
+  std::copy(hint.begin(), hint.end(), parent);  // the local solve moved it: start the restarts clean
+  return lift(child, rng, parent);
 }
 
 std::string TaskSpaceMap::describe() const {

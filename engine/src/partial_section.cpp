@@ -44,8 +44,8 @@ bool PartialSectionSearch::run() {
       // The final waypoint's lift is the node's goal itself when the goal projects onto it.
       if (last_waypoint && attempt == 0) {
         std::copy(goal.begin(), goal.end(), lifted.begin());
-      } else if (!map->lift(waypoint, rng, lifted.data())) {
-        continue;
+      } else if (!(attempt == 0 ? map->liftNear(waypoint, rng, lifted.data()) : map->lift(waypoint, rng, lifted.data()))) {
+        continue;  // the first attempt starts IK from the open state: the nearest solution, little null-space sweep
       }
       chain.clear();
       steering->steer(from, lifted.data(), ctx, chain);

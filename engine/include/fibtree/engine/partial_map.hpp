@@ -28,6 +28,8 @@ class PartialMap {
   /// Writes one preimage of `child` into the map's coordinates of `parent` (the others are left
   /// as they are); false when no lift was found.
   virtual bool lift(const double* child, spaces::Rng& rng, double* parent) const = 0;
+  /// A lift near the map's coordinates already in `parent` (the local solution first), else lift().
+  virtual bool liftNear(const double* child, spaces::Rng& rng, double* parent) const { return lift(child, rng, parent); }
   virtual std::string describe() const = 0;
 };
 
@@ -46,6 +48,7 @@ class TaskSpaceMap final : public PartialMap {
   const std::vector<int>& parentAxes() const override { return parent_axes_; }
   bool project(const double* parent, double* child) const override;
   bool lift(const double* child, spaces::Rng& rng, double* parent) const override;
+  bool liftNear(const double* child, spaces::Rng& rng, double* parent) const override;
   std::string describe() const override;
   const std::vector<TaskArm>& arms() const { return arms_; }
   const collision::IkSettings& ik() const { return ik_; }
