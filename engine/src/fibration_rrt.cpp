@@ -297,6 +297,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       result.nodes.back().lift_attempts = lift_samplers[i]->lifts();
       result.nodes.back().lift_failures = lift_samplers[i]->liftFailures();
     }
+    if (settings.keep_search_tree_vertices > 0)
+      result.search_trees.push_back(keepSearchTree(planners[i]->store(), i, settings.keep_search_tree_vertices));
   }
   const NodePlanner& root = *planners[0];
   if (root.solved()) {

@@ -1,5 +1,6 @@
 #pragma once
-// Internal: the rules every planner shares for how an unsolved solve ends, and the memory budget.
+// Internal: the rules every planner shares for how an unsolved solve ends, the memory budget, and
+// the search trees a solve hands back.
 #include <memory>
 #include <vector>
 
@@ -21,5 +22,9 @@ void finishUnsolved(const NodePlanner& root, const Problem& problem, scheduler::
 
 /// The budget all trees of one solve share; null when settings.max_memory_mb is unset.
 std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings);
+
+/// Up to `max_vertices` vertices of `store` (every stride-th) for Result::search_trees; the store
+/// must be settled (no adds running).
+SearchTree keepSearchTree(const TreeStore& store, int node, std::size_t max_vertices);
 
 }  // namespace fibtree::engine::detail
