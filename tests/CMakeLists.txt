@@ -44,6 +44,8 @@ fibtree_test(fuzz_regressions_test fuzz_regressions_test.cpp)
 target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
 fibtree_test(baselines_test baselines_test.cpp)
 target_include_directories(baselines_test PRIVATE ${CMAKE_SOURCE_DIR}/engine/src ${OMPL_INCLUDE_DIRS})
+fibtree_test(taskspace_test taskspace_test.cpp)
+target_include_directories(taskspace_test PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
 # fibtree view pages in headless Chromium (WebGL on SwiftShader); screenshots in build/view-test/.
 fibtree_test(view_browser_test view_browser_test.cpp)
 target_compile_definitions(view_browser_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>"

@@ -10,8 +10,10 @@
 #include "fibtree/scheduler/scheduler.hpp"
 #include "node_planner.hpp"
 #include "outcome.hpp"
+#include "partial_section.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"
+#include "task_steering.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -130,6 +132,34 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
   }
 }
 
+// Nodes over task-space arms extend by Jacobian propagation (spec A.4): a node whose one child is
+// a task-space image, or a node over several such arm nodes (each arm driven along its own TCP
+// line, zipped by progress; the node's checker sees the arms' contacts).
+void addTaskSteering(const FibrationTree& tree, int node, const std::shared_ptr<const collision::MotionValidator>& motion,
+                     NodeSetup& setup) {
+  std::vector<TaskArm> arms;
+  spaces::Space boxes;
+  const auto& axes = tree.node(node).root_axes;
+  auto take = [&](int arm_node, int tcp_node) {
+    const auto map = std::dynamic_pointer_cast<const TaskSpaceMap>(tree.node(tcp_node).partial);
+    if (!map) return;
+    for (const TaskArm& arm : map->arms()) {
+      const int axis = tree.node(arm_node).root_axes[static_cast<std::size_t>(arm.parent_offset)];
+      const auto at = std::find(axes.begin(), axes.end(), axis);
+      arms.push_back({arm.kinematics, static_cast<int>(at - axes.begin())});
+    }
+    boxes.append(tree.node(tcp_node).space);
+  };
+  if (tree.kindBelow(node) == FibrationKind::Partial) {
+    take(node, tree.node(node).children[0]);
+  } else {
+    for (int c : tree.node(node).children)
+      if (tree.kindBelow(c) == FibrationKind::Partial && tree.node(c).anchor == tree.node(node).anchor)
+        take(c, tree.node(c).children[0]);
+  }
+  if (!arms.empty()) setup.steering = std::make_shared<TaskSteering>(std::make_shared<TaskSpaceMap>(std::move(arms)), boxes, motion);
+}
+
 scheduler::QuantumSizer makeSizer(const FibrationTree& tree, const PlannerSettings& settings) {
   // Wall time only where the result is timing-dependent anyway (see quantum_sizer.hpp).
   const scheduler::QuantumMode mode = !settings.adaptive_quantum ? scheduler::QuantumMode::Fixed
@@ -152,6 +182,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   const int n = tree.size();
   std::vector<std::unique_ptr<NodePlanner>> planners(n);
   const std::shared_ptr<MemoryBudget> budget = makeBudget(settings);
+  std::vector<std::shared_ptr<const PartialRestrictionSampler>> lift_samplers(n);
   int max_state = 0;
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
@@ -166,10 +197,17 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     const std::vector<double> goal_state = tree.projectFromRoot(i, problem.goal.data());
     const double threshold = i == 0 ? problem.goal_threshold : settings.child_goal_threshold;
     auto ball = std::make_shared<BallGoal>(motion->checker().space(), goal_state, threshold);
-    if (resolved.goal_mode == GoalMode::BottomUp && !children.empty()) {
+    // Liftable goal regions insert by index maps: nodes with partial children keep top-down goals.
+    if (resolved.goal_mode == GoalMode::BottomUp && !children.empty() && !tree.hasPartialChild(i)) {
       // The root must still end in the user's goal region: its liftable region is intersected with it.
       setup.goal = std::make_shared<LiftableGoal>(tree, i, children, goal_state, threshold,
-                                                  i == 0 ? std::shared_ptr<const GoalRegion>(ball) : nullptr);
+                                                  i == 0 ? std::make_shared<ProblemGoal>(problem) : nullptr);
+    } else if (i == 0 && problem.goal_map) {
+      setup.goal = std::make_shared<ProblemGoal>(problem);  // the user's task goal, tested by FK
+    } else if (i != 0 && tree.kindBelow(i) == FibrationKind::Partial) {
+      const int child = node.children[0];  // a TCP target, not one of its IK solutions
+      setup.goal = std::make_shared<TaskGoal>(tree.node(child).partial, tree.projectFromRoot(child, problem.goal.data()),
+                                              goal_state, threshold);
     } else {
       setup.goal = ball;
     }
@@ -178,7 +216,15 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     setup.max_vertices = settings.max_vertices;
     setup.budget = budget;
     setup.stop_when_solved = i == 0;
-    if (!children.empty()) setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+    if (tree.hasPartialChild(i)) {
+      auto sampler = std::make_shared<PartialRestrictionSampler>(tree, i, children, settings);
+      lift_samplers[i] = sampler;
+      setup.sampler = sampler;
+      addTaskSteering(tree, i, motion, setup);
+    } else if (!children.empty()) {
+      setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+      addTaskSteering(tree, i, motion, setup);
+    }
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }
 
@@ -213,7 +259,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
-      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
+      if (tree.kindBelow(id) == FibrationKind::Partial)
+        PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run();
+      else
+        SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
     }
   };
   if (settings.deterministic) {
@@ -245,6 +294,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     result.tree_bytes += planners[i]->treeBytes();
     result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
                             planners[i]->iterations(), first_solution_s[i].load()});
+    if (lift_samplers[i]) {
+      result.nodes.back().lift_attempts = lift_samplers[i]->lifts();
+      result.nodes.back().lift_failures = lift_samplers[i]->liftFailures();
+    }
     if (settings.keep_search_tree_vertices > 0)
       result.search_trees.push_back(keepSearchTree(planners[i]->store(), i, settings.keep_search_tree_vertices));
   }

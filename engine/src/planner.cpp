@@ -147,6 +147,8 @@ Result solve(const Problem& problem, const PlannerSettings& settings, const sche
   try {
     checkSettings(settings);
     problem.validate();
+    if (problem.goal_map && (settings.planner == PlannerKind::OmplRrt || settings.planner == PlannerKind::OmplPrrt))
+      throw std::invalid_argument(std::string(toString(settings.planner)) + " does not take task goals (goal.type: task)");
   } catch (const std::exception& e) {
     result.status = Status::InvalidInput;
     result.message = e.what();

@@ -10,7 +10,7 @@ void runRrt(const Problem& problem, const PlannerSettings& settings, const Resol
   NodeSetup setup;
   setup.motion = motion;
   setup.start = problem.start;
-  setup.goal = std::make_shared<BallGoal>(motion->checker().space(), problem.goal, problem.goal_threshold);
+  setup.goal = std::make_shared<ProblemGoal>(problem);
   setup.range = resolved.range;
   setup.goal_bias = resolved.goal_bias;
   setup.max_vertices = settings.max_vertices;
