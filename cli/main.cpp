@@ -162,6 +162,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
 }
 
 int runList() {
+  std::printf("catalogue: %s\n", scenarios::catalogueDir().c_str());
   std::printf("%-28s %-8s %-5s %s\n", "scenario", "robots", "DoF", "robot types");
   for (const auto& entry : scenarios::catalogue()) {
     try {

@@ -1,9 +1,14 @@
 add_library(fibtree_engine src/tree_store.cpp src/nearest.cpp src/problem.cpp src/node_planner.cpp src/planner.cpp src/path_check.cpp src/fibration_tree.cpp src/fibration_rrt.cpp
                            src/section_search.cpp
-                           src/ompl_bridge.cpp)
+                           src/ompl_bridge.cpp
+                           src/ompl_planner.cpp)
 add_library(fibtree::engine ALIAS fibtree_engine)
-target_include_directories(fibtree_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+# The installed name equals the alias (fibtree::engine); public headers need C++20.
+set_target_properties(fibtree_engine PROPERTIES EXPORT_NAME engine)
+target_compile_features(fibtree_engine PUBLIC cxx_std_20)
+target_include_directories(fibtree_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${OMPL_INCLUDE_DIRS})
 target_link_libraries(fibtree_engine PUBLIC fibtree::spaces fibtree::collision fibtree::scheduler
                                      PRIVATE nanoflann::nanoflann ${OMPL_LIBRARIES} Boost::serialization
-                                             Boost::filesystem Boost::system fibtree_options)
+                                             Boost::filesystem Boost::system $<BUILD_INTERFACE:fibtree_options>)

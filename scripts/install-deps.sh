@@ -8,6 +8,8 @@ packages=(
   libgtest-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev liburdfdom-dev libassimp-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libboost-program-options-dev
+  # Python module (python/): pybind11 and the system interpreter's numpy and pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()

@@ -5,8 +5,8 @@ function(fibtree_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE fibtree_cli_lib GTest::gtest_main fibtree_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE FIBTREE_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference/fibrationtrees-data"
-                                              FIBTREE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE FIBTREE_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference/fibrationtrees-data"
+                                              FIBTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -23,7 +23,7 @@ target_include_directories(ompl_bridge_test PRIVATE ${OMPL_INCLUDE_DIRS})
 fibtree_test(maze_coverage_test maze_coverage_test.cpp)
 fibtree_test(bench_test bench_test.cpp)
 fibtree_test(fibration_test fibration_test.cpp)
-target_include_directories(fibration_test PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+target_include_directories(fibration_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 fibtree_test(reference_files_test reference_files_test.cpp)
 fibtree_test(fibration_integration_test fibration_integration_test.cpp)
 fibtree_test(reeds_shepp_test reeds_shepp_test.cpp)
@@ -40,4 +40,29 @@ if(TARGET fibtree_soak)
   add_test(NAME SoakProgram.ThreeHundredSolves COMMAND fibtree_soak --solves 300 --warmup 100)
 endif()
 fibtree_test(fuzz_regressions_test fuzz_regressions_test.cpp)
-target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
+target_include_directories(fuzz_regressions_test PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+
+# Fibration-RRT as an OMPL planner (engine/include/fibtree/engine/ompl_planner.hpp).
+fibtree_test(ompl_planner_test ompl_planner_test.cpp)
+target_include_directories(ompl_planner_test PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(ompl_planner_test PRIVATE ${OMPL_LIBRARIES})
+
+# The CMake package from a project outside the tree (tests/consumer): installed to a temporary
+# prefix, from the build tree, and as a subdirectory. Not in sanitizer or fuzz builds: the
+# consumer is built without their runtime.
+if(FIBTREE_SANITIZE STREQUAL "" AND NOT FIBTREE_FUZZ)
+if(FIBTREE_INSTALL)
+  foreach(mode install build-tree)
+    add_test(NAME CMakePackage.Consumer-${mode}
+             COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DFIBTREE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DFIBTREE_BINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-${mode}
+                     -DBUILD_TYPE=$<CONFIG> -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  endforeach()
+endif()
+add_test(NAME CMakePackage.Consumer-subdirectory
+         COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory -DFIBTREE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DFIBTREE_BINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-subdirectory
+                 -DBUILD_TYPE=$<CONFIG> -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+endif()

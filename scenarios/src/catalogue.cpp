@@ -1,3 +1,6 @@
+#include <dlfcn.h>
+#include <link.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -8,11 +11,37 @@ namespace fibtree::scenarios {
 
 namespace fs = std::filesystem;
 
-std::string catalogueDir() {
-  if (const char* env = std::getenv("FIBTREE_SCENARIO_DIR"); env && *env) return env;
-  return FIBTREE_SCENARIO_DIR;
+namespace {
+
+// The file this code was loaded from: the shared library, or the program it is linked into.
+fs::path loadedFrom() {
+  Dl_info info{};
+  link_map* object = nullptr;
+  std::error_code ec;
+  // The main program's link map has an empty name (dli_fname would be argv[0], maybe relative).
+  if (dladdr1(reinterpret_cast<void*>(&loadedFrom), &info, reinterpret_cast<void**>(&object), RTLD_DL_LINKMAP) != 0 &&
+      object && object->l_name && *object->l_name) {
+    const fs::path file = fs::canonical(object->l_name, ec);
+    if (!ec) return file;
+  }
+  const fs::path program = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : program;
 }
 
+}  // namespace
+
+std::string catalogueDir() {
+  if (const char* env = std::getenv("FIBTREE_SCENARIO_DIR"); env && *env) return env;
+  // Installed: share/fibtree/scenarios next to lib/ or bin/ of the same prefix, wherever it moved.
+  const fs::path here = loadedFrom().parent_path();
+  std::error_code ec;
+  if (!here.empty())
+    for (const char* relative : {FIBTREE_SCENARIO_DIR_FROM_LIB, FIBTREE_SCENARIO_DIR_FROM_BIN}) {
+      const fs::path dir = (here / relative).lexically_normal();
+      if (fs::is_directory(dir, ec)) return dir.string();
+    }
+  return FIBTREE_SCENARIO_DIR;  // build tree: the source tree's catalogue
+}
 std::vector<CatalogueEntry> catalogue() {
   std::vector<CatalogueEntry> entries;
   std::error_code ec;

@@ -41,8 +41,9 @@ struct CatalogueEntry {
 
 /// The built-in scenarios shipped with fibtree.
 std::vector<CatalogueEntry> catalogue();
-/// The folder holding them (FIBTREE_SCENARIO_DIR at build time, overridable by the environment
-/// variable of the same name).
+/// The folder holding them: the environment variable FIBTREE_SCENARIO_DIR if set; else the
+/// installed catalogue (share/fibtree/scenarios of the prefix the library or program runs from);
+/// else the source tree's (a build tree).
 std::string catalogueDir();
 /// A built-in name or a path to a file; throws ScenarioError when it is neither.
 std::string resolve(const std::string& name_or_path);
