@@ -64,5 +64,5 @@ add_test(NAME CMakePackage.Consumer-subdirectory
          COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory -DFIBTREE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DFIBTREE_BINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-subdirectory
                  -DBUILD_TYPE=$<CONFIG> -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+                 -DPIC=${CMAKE_POSITION_INDEPENDENT_CODE} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 endif()

@@ -30,7 +30,7 @@ using fibtree::ompl::FibrationRrtPlanner;
 
 namespace {
 
-struct Setup {
+struct OmplUse {
   std::shared_ptr<const Problem> problem;
   ob::SpaceInformationPtr si;
   std::unique_ptr<og::SimpleSetup> simple;
@@ -44,8 +44,8 @@ ob::ScopedState<> stateOf(const ob::SpaceInformationPtr& si, const std::vector<d
 }
 
 // What an OMPL user writes: the bridge's SpaceInformation, start and goal on SimpleSetup, the planner.
-Setup makeSetup(Problem loaded, std::uint64_t seed) {
-  Setup s;
+OmplUse makeOmplUse(Problem loaded, std::uint64_t seed) {
+  OmplUse s;
   s.problem = std::make_shared<const Problem>(std::move(loaded));
   auto motion = std::make_shared<fibtree::collision::MotionValidator>(s.problem->makeChecker());
   s.si = fibtree::engine::makeOmplSpaceInformation(*s.problem, motion, seed);
@@ -71,10 +71,10 @@ std::vector<std::vector<double>> statesOf(const og::PathGeometric& path, int n) 
 }  // namespace
 
 TEST(OmplPlanner, SolvesOnASimpleSetupWithAValidPath) {
-  Setup s = makeSetup(fibtree::scenarios::loadFile(fibtree::scenarios::resolve("multi-disks")),
+  OmplUse s = makeOmplUse(fibtree::scenarios::loadFile(fibtree::scenarios::resolve("multi-disks")),
                       fibtree::testing::testSeed(3));
-  ASSERT_TRUE(s.planner->setParam("tree", "decomposition"));
-  ASSERT_TRUE(s.planner->setParam("threads", "2"));
+  ASSERT_TRUE(s.planner->params().setParam("tree", "decomposition"));
+  ASSERT_TRUE(s.planner->params().setParam("threads", "2"));
   const ob::PlannerStatus status = s.simple->solve(30.0);
   ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << status.asString();
   ASSERT_TRUE(s.simple->haveExactSolutionPath());
@@ -93,7 +93,7 @@ TEST(OmplPlanner, SolvesOnASimpleSetupWithAValidPath) {
 }
 
 TEST(OmplPlanner, TheProblemDefinitionsStartAndGoalReplaceTheScenarios) {
-  Setup s = makeSetup(fibtree::scenarios::loadText(fibtree::testing::kTwoDiskProbe, "probe"),
+  OmplUse s = makeOmplUse(fibtree::scenarios::loadText(fibtree::testing::kTwoDiskProbe, "probe"),
                       fibtree::testing::testSeed(4));
   // Swap start and goal: the planner must plan the reverse problem.
   s.simple->setStartAndGoalStates(stateOf(s.si, s.problem->goal), stateOf(s.si, s.problem->start), 1e-9);
@@ -109,9 +109,9 @@ TEST(OmplPlanner, TheProblemDefinitionsStartAndGoalReplaceTheScenarios) {
 }
 
 TEST(OmplPlanner, RespectsAFifthOfASecondTerminationCondition) {
-  Setup s = makeSetup(fibtree::scenarios::loadText(fibtree::testing::kWalledInDisk, "walled-in"),
+  OmplUse s = makeOmplUse(fibtree::scenarios::loadText(fibtree::testing::kWalledInDisk, "walled-in"),
                       fibtree::testing::testSeed(5));
-  ASSERT_TRUE(s.planner->setParam("threads", "2"));
+  ASSERT_TRUE(s.planner->params().setParam("threads", "2"));
   const auto t0 = std::chrono::steady_clock::now();
   const ob::PlannerStatus status = s.simple->solve(0.2);  // OMPL's timed termination condition
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -128,25 +128,25 @@ TEST(OmplPlanner, RespectsAFifthOfASecondTerminationCondition) {
 }
 
 TEST(OmplPlanner, DeclaresItsParameters) {
-  Setup s = makeSetup(fibtree::scenarios::loadText(fibtree::testing::kTwoDiskProbe, "probe"), 1);
+  OmplUse s = makeOmplUse(fibtree::scenarios::loadText(fibtree::testing::kTwoDiskProbe, "probe"), 1);
   for (const char* name : {"range", "goal_bias", "tree", "selector", "threads", "seed", "deterministic"})
     EXPECT_TRUE(s.planner->params().hasParam(name)) << name;
-  EXPECT_TRUE(s.planner->setParam("range", "0.75"));
+  EXPECT_TRUE(s.planner->params().setParam("range", "0.75"));
   EXPECT_EQ(s.planner->getRange(), 0.75);
-  EXPECT_TRUE(s.planner->setParam("goal_bias", "0.2"));
+  EXPECT_TRUE(s.planner->params().setParam("goal_bias", "0.2"));
   EXPECT_EQ(s.planner->settings().goal_bias, 0.2);
-  EXPECT_TRUE(s.planner->setParam("tree", "prioritization"));
+  EXPECT_TRUE(s.planner->params().setParam("tree", "prioritization"));
   EXPECT_EQ(s.planner->getTree(), "prioritization");
-  EXPECT_TRUE(s.planner->setParam("selector", "uniform"));
+  EXPECT_TRUE(s.planner->params().setParam("selector", "uniform"));
   EXPECT_EQ(s.planner->getSelector(), "uniform");
-  EXPECT_TRUE(s.planner->setParam("seed", "99"));
+  EXPECT_TRUE(s.planner->params().setParam("seed", "99"));
   EXPECT_EQ(s.planner->settings().seed, 99u);
   // Bad values are refused and leave the setting as it was.
-  EXPECT_FALSE(s.planner->setParam("range", "-1"));
-  EXPECT_FALSE(s.planner->setParam("goal_bias", "1.5"));
-  EXPECT_FALSE(s.planner->setParam("tree", "bushy"));
-  EXPECT_FALSE(s.planner->setParam("selector", "random"));
-  EXPECT_FALSE(s.planner->setParam("threads", "0"));
+  EXPECT_FALSE(s.planner->params().setParam("range", "-1"));
+  EXPECT_FALSE(s.planner->params().setParam("goal_bias", "1.5"));
+  EXPECT_FALSE(s.planner->params().setParam("tree", "bushy"));
+  EXPECT_FALSE(s.planner->params().setParam("selector", "random"));
+  EXPECT_FALSE(s.planner->params().setParam("threads", "0"));
   EXPECT_EQ(s.planner->getRange(), 0.75);
   EXPECT_EQ(s.planner->getTree(), "prioritization");
   EXPECT_EQ(s.planner->getThreads(), 1);

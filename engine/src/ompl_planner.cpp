@@ -16,7 +16,15 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
+
+// OMPL's logging macros name `ompl::msg` unqualified, which inside fibtree::ompl means the wrong
+// namespace: log from out here.
+namespace {
+void logWarning(const std::string& text) { OMPL_WARN("%s", text.c_str()); }
+void logError(const std::string& text) { OMPL_ERROR("%s", text.c_str()); }
+}  // namespace
 
 namespace fibtree::ompl {
 
@@ -121,7 +129,7 @@ ob::PlannerStatus FibrationRrtPlanner::solve(const ob::PlannerTerminationConditi
   // The engine plans from one start: the first one given (fibtree validates it, with its margins).
   if (pdef_->getStartStateCount() == 0) return ob::PlannerStatus::INVALID_START;
   if (pdef_->getStartStateCount() > 1)
-    OMPL_WARN("%s: %u start states given; planning from the first", getName().c_str(), pdef_->getStartStateCount());
+    logWarning(getName() + ": " + std::to_string(pdef_->getStartStateCount()) + " start states given; planning from the first");
   auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
   if (!goal || !goal->canSample()) return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
 
@@ -157,7 +165,7 @@ ob::PlannerStatus FibrationRrtPlanner::solve(const ob::PlannerTerminationConditi
   poller.join();
 
   if (last_.status == engine::Status::InvalidInput) {
-    OMPL_ERROR("%s: %s", getName().c_str(), last_.message.c_str());
+    logError(getName() + ": " + last_.message);
     const bool start = last_.message.find("start") != std::string::npos;
     const bool goal_bad = last_.message.find("goal") != std::string::npos;
     return start ? ob::PlannerStatus::INVALID_START

@@ -160,11 +160,11 @@ py::array view(std::vector<double>& data, int cols, py::handle owner) {
                             {static_cast<py::ssize_t>(sizeof(double)) * cols, static_cast<py::ssize_t>(sizeof(double))},
                             data.data(), owner);
   py::detail::array_proxy(array.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return std::move(array);
+  return array;
 }
 
 // `path` as N x dof configurations or N x storage states, into storage-layout states.
-std::vector<std::vector<double>> statesFrom(const Problem& problem, const py::array& path) {
+std::vector<std::vector<double>> statesFrom(const Problem& problem, const py::object& path) {
   const int dof = problem.space.dof(), storage = problem.space.storageSize();
   py::array_t<double, py::array::c_style | py::array::forcecast> a;
   try {
@@ -324,7 +324,7 @@ PYBIND11_MODULE(_fibtree, m) {
         "Plans with the GIL released. Ctrl-C cancels (KeyboardInterrupt); so does stop.request().");
 
   m.def("check",
-        [](const engine::Problem& problem, const py::array& path, double resolution) {
+        [](const engine::Problem& problem, const py::object& path, double resolution) {
           if (!(resolution > 0)) python::badInput("resolution", "must be > 0");
           const auto states = python::statesFrom(problem, path);
           py::gil_scoped_release release;

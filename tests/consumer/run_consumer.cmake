@@ -1,6 +1,6 @@
 # Builds and runs the consumer project one way; ctest calls it (tests/CMakeLists.txt).
 #   cmake -DMODE=install|build-tree|subdirectory -DFIBTREE_SOURCE_DIR=... -DFIBTREE_BINARY_DIR=...
-#         -DWORK_DIR=... [-DBUILD_TYPE=Release] [-DLAUNCHER=ccache] -P run_consumer.cmake
+#         -DWORK_DIR=... [-DBUILD_TYPE=Release] [-DLAUNCHER=ccache] [-DPIC=ON] -P run_consumer.cmake
 # install:      cmake --install fibtree into WORK_DIR/prefix, find_package from there; the consumer
 #               is installed next to it and must read the installed catalogue.
 # build-tree:   find_package with fibtree_DIR = fibtree's build tree.
@@ -40,6 +40,10 @@ elseif(MODE STREQUAL "build-tree")
   list(APPEND args -Dfibtree_DIR=${FIBTREE_BINARY_DIR})
 elseif(MODE STREQUAL "subdirectory")
   list(APPEND args -DFIBTREE_SOURCE=${FIBTREE_SOURCE_DIR})
+  # The same code generation as the enclosing build, so that a compiler cache can serve it.
+  if(PIC)
+    list(APPEND args -DCMAKE_POSITION_INDEPENDENT_CODE=ON)
+  endif()
 else()
   message(FATAL_ERROR "MODE must be install, build-tree or subdirectory")
 endif()
