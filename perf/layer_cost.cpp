@@ -26,8 +26,8 @@
 #include "perf_options.hpp"
 
 using namespace fibtree;
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
+namespace ob = ::ompl::base;
+namespace og = ::ompl::geometric;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
                                {"--threads", perf::intInto(threads)}},
                               {{"--quiet-summary", &quiet_summary}}};
   if (!perf::parseOptions(argc, argv, 2, options) || runs < 1 || threads < 1) return usage();
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
   auto problem = std::make_shared<const engine::Problem>(scenarios::loadFile(scenarios::resolve(scenario)));
   engine::PlannerSettings settings;

@@ -21,8 +21,8 @@
 #include "perf_options.hpp"
 
 using namespace fibtree;
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
+namespace ob = ::ompl::base;
+namespace og = ::ompl::geometric;
 
 namespace {
 
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
                                {"--out", [&out](const char* v) { out = v; return *v != '\0'; }}},
                               {}};
   if (!perf::parseOptions(argc, argv, 2, options) || runs < 1 || threads < 1 || !(time_limit_s > 0)) return usage();
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
 
   auto problem = std::make_shared<const engine::Problem>(scenarios::loadFile(scenarios::resolve(scenario)));
   auto motion = std::make_shared<collision::MotionValidator>(problem->makeChecker());
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   std::string tree_name = engine::toString(tree);
   tree_name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(tree_name[0])));
   fibration->setName("FibrationRrt-" + tree_name);
-  ompl::tools::Benchmark benchmark(setup, "fibtree " + scenario);
+  ::ompl::tools::Benchmark benchmark(setup, "fibtree " + scenario);
   benchmark.addPlanner(fibration);
   benchmark.addPlanner(std::make_shared<og::RRT>(si));
   // Run k uses seed k for Fibration-RRT (OMPL's RRT draws from the bridge's seeded samplers).
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   benchmark.setPreRunEvent([&run](const ob::PlannerPtr& planner) {
     if (planner->params().hasParam("seed")) planner->params().setParam("seed", std::to_string(++run));
   });
-  ompl::tools::Benchmark::Request request(time_limit_s, 4096.0, static_cast<unsigned>(runs), 0.05, true, true, false);
+  ::ompl::tools::Benchmark::Request request(time_limit_s, 4096.0, static_cast<unsigned>(runs), 0.05, true, true, false);
   benchmark.benchmark(request);
   benchmark.saveResultsToFile(out.c_str());
 
