@@ -80,6 +80,8 @@ endif()
 # The built-in scenario catalogue: in the source tree, and where `cmake --install` puts it.
 set(FIBTREE_SCENARIO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/data)
 set(FIBTREE_INSTALL_SCENARIODIR ${CMAKE_INSTALL_DATADIR}/fibtree/scenarios)
+set(FIBTREE_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the fibtree Python package (relative to the prefix)")
 
 add_subdirectory(spaces)
 add_subdirectory(collision)

@@ -10,7 +10,7 @@ solve() releases the GIL and returns early on Ctrl-C (KeyboardInterrupt) or when
 passed as `stop` is requested from another thread.
 """
 from ._fibtree import (CheckResult, InputError, NodeStats, Problem, Result, Status, StopToken,
-                       catalogue, check, load, solve)
+                       catalogue, catalogue_dir, check, load, solve)
 
 __all__ = ["CheckResult", "InputError", "NodeStats", "Problem", "Result", "Status", "StopToken",
-           "catalogue", "check", "load", "solve"]
+           "catalogue", "catalogue_dir", "check", "load", "solve"]

@@ -295,6 +295,7 @@ PYBIND11_MODULE(_fibtree, m) {
     for (const auto& e : scenarios::catalogue()) names.push_back(e.name);
     return names;
   }, "Names of the built-in scenarios");
+  m.def("catalogue_dir", &scenarios::catalogueDir, "The folder holding the built-in scenarios");
 
   m.def("load", [](const std::string& scenario, const std::string& data_dir) {
     scenarios::LoadOptions options;

@@ -32,11 +32,12 @@ fs::path loadedFrom() {
 
 std::string catalogueDir() {
   if (const char* env = std::getenv("FIBTREE_SCENARIO_DIR"); env && *env) return env;
-  // Installed: share/fibtree/scenarios next to lib/ or bin/ of the same prefix, wherever it moved.
+  // Installed: share/fibtree/scenarios of the prefix whose lib/, bin/ or Python package this code
+  // runs from, wherever the prefix moved.
   const fs::path here = loadedFrom().parent_path();
   std::error_code ec;
   if (!here.empty())
-    for (const char* relative : {FIBTREE_SCENARIO_DIR_FROM_LIB, FIBTREE_SCENARIO_DIR_FROM_BIN}) {
+    for (const char* relative : {FIBTREE_SCENARIO_DIR_FROM_LIB, FIBTREE_SCENARIO_DIR_FROM_BIN, FIBTREE_SCENARIO_DIR_FROM_PYTHON}) {
       const fs::path dir = (here / relative).lexically_normal();
       if (fs::is_directory(dir, ec)) return dir.string();
     }
