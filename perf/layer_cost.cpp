@@ -1,7 +1,8 @@
 // What each embedding layer costs over the plain C++ call, on the same solve: engine::solve
 // versus fibtree::ompl::FibrationRrtPlanner on a SimpleSetup (and, through perf/layer_cost.py,
 // the Python module). Deterministic mode, so every layer does exactly the same search (the
-// iteration counts are compared); the layers alternate run by run, so load affects them alike.
+// iteration counts are compared); the layers alternate run by run (by seed parity), so load
+// affects them alike, after one unrecorded warm-up solve.
 //
 //   build/bin/fibtree_layer_cost multi-disks-decomposition --runs 20
 //   /usr/bin/python3 perf/layer_cost.py --build build multi-disks-decomposition --runs 20   (adds Python)
@@ -75,6 +76,12 @@ int main(int argc, char** argv) {
   auto planner = std::make_shared<fibtree::ompl::FibrationRrtPlanner>(si, problem, settings);
   setup.setPlanner(planner);
 
+  // One unrecorded solve first: TBB's threads and the allocator's pages are then warm for both.
+  {
+    engine::PlannerSettings s = settings;
+    s.seed = static_cast<std::uint64_t>(first_seed) + 1000003;
+    (void)engine::solve(*problem, s);
+  }
   std::map<std::string, std::vector<double>> times;
   int mismatches = 0;
   for (int k = 0; k < runs; ++k) {
@@ -102,7 +109,7 @@ int main(int argc, char** argv) {
       std::printf("ompl %llu %.6f %llu %s\n", static_cast<unsigned long long>(seed), t,
                   static_cast<unsigned long long>(ompl_iterations), status.asString().c_str());
     };
-    if (k % 2 == 0) {
+    if (seed % 2 == 0) {  // alternate which layer goes first
       runPlain();
       runOmpl();
     } else {

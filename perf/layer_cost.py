@@ -28,6 +28,8 @@ def main():
 
     program = os.path.join(args.build, "bin", "fibtree_layer_cost")
     problem = fibtree.load(args.scenario)
+    # Warm-up, as the C++ program does: TBB's threads and the allocator's pages.
+    fibtree.solve(problem, threads=args.threads, deterministic=True, time_limit=120, seed=1000003)
     times = {"c++": [], "ompl": [], "python": []}
     mismatches = 0
     for k in range(args.runs):
