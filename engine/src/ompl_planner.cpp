@@ -87,7 +87,7 @@ void FibrationRrtPlanner::setGoalBias(double goal_bias) {
   if (!(goal_bias >= 0 && goal_bias <= 1)) throw std::invalid_argument("goal_bias must be in [0, 1]");
   settings_.goal_bias = goal_bias;
 }
-double FibrationRrtPlanner::getGoalBias() const { return settings_.goal_bias.value_or(0.05); }
+double FibrationRrtPlanner::getGoalBias() const { return settings_.goal_bias.value_or(engine::defaults::kGoalBias); }
 
 void FibrationRrtPlanner::setTree(const std::string& tree) {
   const auto choice = engine::parseTreeChoice(tree);
@@ -100,15 +100,9 @@ void FibrationRrtPlanner::setSelector(const std::string& selector) {
   const auto choice = engine::parseSelector(selector);
   if (!choice) throw std::invalid_argument("selector must be exponential, uniform or last-node");
   settings_.selector = *choice;
-  settings_.selector_set = true;
 }
 std::string FibrationRrtPlanner::getSelector() const {
-  switch (settings_.selector) {
-    case scheduler::Selector::Exponential: return "exponential";
-    case scheduler::Selector::Uniform: return "uniform";
-    case scheduler::Selector::LastNode: return "last-node";
-  }
-  return "exponential";
+  return engine::toString(settings_.selector.value_or(engine::defaults::kSelector));
 }
 
 void FibrationRrtPlanner::setThreads(int threads) {
@@ -164,6 +158,10 @@ ob::PlannerStatus FibrationRrtPlanner::solve(const ob::PlannerTerminationConditi
   finished.store(true, std::memory_order_release);
   poller.join();
 
+  if (last_.status == engine::Status::InternalError) {
+    logError(getName() + ": internal error: " + last_.message);
+    return ob::PlannerStatus::CRASH;
+  }
   if (last_.status == engine::Status::InvalidInput) {
     logError(getName() + ": " + last_.message);
     const bool start = last_.message.find("start") != std::string::npos;

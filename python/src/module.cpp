@@ -73,18 +73,10 @@ engine::PlannerSettings makeSettings(const std::string& planner, const std::stri
   s.range = range;
   if (goal_bias && !(*goal_bias >= 0 && *goal_bias <= 1)) badInput("goal_bias", "must be in [0, 1]");
   s.goal_bias = goal_bias;
-  if (goal_mode) {
-    s.goal_mode = parsed(engine::parseGoalMode(*goal_mode), "goal_mode", *goal_mode, "top-down, bottom-up");
-    s.goal_mode_set = true;
-  }
-  if (selector) {
+  if (goal_mode) s.goal_mode = parsed(engine::parseGoalMode(*goal_mode), "goal_mode", *goal_mode, "top-down, bottom-up");
+  if (selector)
     s.selector = parsed(engine::parseSelector(*selector), "selector", *selector, "exponential, uniform, last-node");
-    s.selector_set = true;
-  }
-  if (section_search) {
-    s.section_search = *section_search;
-    s.section_search_set = true;
-  }
+  s.section_search = section_search;
   s.deterministic = deterministic;
   if (max_vertices) {
     if (*max_vertices < 1) badInput("max_vertices", "must be >= 1");
@@ -215,6 +207,7 @@ PYBIND11_MODULE(_fibtree, m) {
       .value("InvalidInput", engine::Status::InvalidInput)
       .value("VertexLimit", engine::Status::VertexLimit)
       .value("MemoryLimit", engine::Status::MemoryLimit)
+      .value("InternalError", engine::Status::InternalError)
       .def("__str__", [](engine::Status s) { return engine::toString(s); });
 
   // Threading: immutable once loaded; several threads may solve the same Problem at once.
@@ -315,6 +308,8 @@ PYBIND11_MODULE(_fibtree, m) {
                                    section_search, deterministic, max_vertices, max_memory_mb);
           engine::Result result = python::solveInterruptibly(problem, settings, stop.get());
           if (result.status == engine::Status::InvalidInput) throw std::invalid_argument(result.message);
+          if (result.status == engine::Status::InternalError)
+            throw std::runtime_error("fibtree internal error (please report): " + result.message);
           return python::toPython(problem, std::move(result));
         },
         py::arg("problem"), py::kw_only(), py::arg("planner") = "fibration-rrt", py::arg("tree") = "scenario",
