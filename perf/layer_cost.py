@@ -65,11 +65,14 @@ def main():
             mismatches += 1
         sys.stdout.flush()
 
-    base = statistics.median(times["c++"])
-    print(f"\n{'layer':<8} {'median s':>10} {'vs c++':>8} {'median extra ms':>16}")
+    # Paired by seed: the same search in every layer, so per-seed ratios and differences.
+    base = times["c++"]
+    print(f"\n{'layer':<8} {'median s':>10} {'median ratio':>13} {'median extra ms':>16}")
     for layer in ("c++", "ompl", "python"):
-        m = statistics.median(times[layer])
-        print(f"{layer:<8} {m:10.4f} {m / base:8.3f} {1000 * (m - base):16.2f}")
+        ratios = [t / b for t, b in zip(times[layer], base)]
+        extra = [1000 * (t - b) for t, b in zip(times[layer], base)]
+        print(f"{layer:<8} {statistics.median(times[layer]):10.4f} {statistics.median(ratios):13.3f} "
+              f"{statistics.median(extra):16.2f}")
     print(f"runs with differing iteration counts: {mismatches} of {args.runs}")
     return 0 if mismatches == 0 else 1
 

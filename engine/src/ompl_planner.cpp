@@ -3,7 +3,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -141,21 +143,28 @@ ob::PlannerStatus FibrationRrtPlanner::solve(const ob::PlannerTerminationConditi
   settings.time_limit_s = std::numeric_limits<double>::infinity();  // the termination condition decides
 
   // The termination condition is polled here, on one thread, and trips the solve's token.
+  // It waits on a condition variable between polls, so that it leaves as soon as the solve ends.
   scheduler::StopToken stop;
-  std::atomic<bool> finished{false};
+  std::mutex mutex;
+  std::condition_variable finished_cv;
+  bool finished = false;
   std::atomic<bool> terminated{false};
   std::thread poller([&] {
-    while (!finished.load(std::memory_order_acquire)) {
+    std::unique_lock lock(mutex);
+    while (!finished_cv.wait_for(lock, kPollInterval, [&] { return finished; })) {
       if (ptc()) {
         terminated.store(true, std::memory_order_relaxed);
         stop.requestStop(scheduler::StopReason::Cancelled);
         return;
       }
-      std::this_thread::sleep_for(kPollInterval);
     }
   });
   last_ = engine::solve(problem, settings, &stop);
-  finished.store(true, std::memory_order_release);
+  {
+    std::lock_guard lock(mutex);
+    finished = true;
+  }
+  finished_cv.notify_one();
   poller.join();
 
   if (last_.status == engine::Status::InternalError) {
