@@ -17,6 +17,7 @@
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
@@ -102,7 +103,11 @@ int main(int argc, char** argv) {
       planner->params().setParam("seed", std::to_string(seed));
       setup.clear();
       const auto t0 = Clock::now();
-      const ob::PlannerStatus status = setup.solve(settings.time_limit_s);
+      // A plain deadline condition, as the bridge uses: SimpleSetup::solve(seconds) would add
+      // OMPL's own timer thread for limits of 1 s and more, a cost of OMPL's, not the wrapper's.
+      const auto deadline = Clock::now() + std::chrono::duration<double>(settings.time_limit_s);
+      const ob::PlannerStatus status =
+          setup.solve(ob::PlannerTerminationCondition([deadline] { return Clock::now() > deadline; }));
       const double t = std::chrono::duration<double>(Clock::now() - t0).count();
       ompl_iterations = planner->lastResult().iterations;
       times["ompl"].push_back(t);
