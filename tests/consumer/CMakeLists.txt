@@ -24,4 +24,6 @@ find_package(TBB REQUIRED)
 
 add_executable(fibtree_consumer main.cpp)
 target_link_libraries(fibtree_consumer PRIVATE fibtree::scenarios TBB::tbb)
+# Installed next to a shared-library fibtree (BUILD_SHARED_LIBS=ON), it finds the libraries.
+set_target_properties(fibtree_consumer PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS fibtree_consumer)
