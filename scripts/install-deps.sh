@@ -10,6 +10,8 @@ packages=(
   libboost-program-options-dev
   # Python module (python/): pybind11 and the system interpreter's numpy and pytest
   pybind11-dev python3-dev python3-numpy python3-pytest
+  # fibtree view: three.js r111 inlined into the pages; headless Chromium for the browser test
+  libjs-three chromium-headless-shell
 )
 if [ "${1:-}" = "--fuzz" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()

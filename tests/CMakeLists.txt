@@ -42,6 +42,12 @@ if(TARGET fibtree_soak)
 endif()
 fibtree_test(fuzz_regressions_test fuzz_regressions_test.cpp)
 target_include_directories(fuzz_regressions_test PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+# fibtree view pages in headless Chromium (WebGL on SwiftShader); screenshots in build/view-test/.
+fibtree_test(view_browser_test view_browser_test.cpp)
+target_compile_definitions(view_browser_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>"
+                           FIBTREE_VIEW_TEST_DIR="${PROJECT_BINARY_DIR}/view-test"
+                           FIBTREE_THREE_JS="${FIBTREE_THREE_DIR}/three.min.js")
+add_dependencies(view_browser_test fibtree)
 
 # Fibration-RRT as an OMPL planner (engine/include/fibtree/engine/ompl_planner.hpp).
 fibtree_test(ompl_planner_test ompl_planner_test.cpp)
