@@ -42,11 +42,18 @@ test-slurm: build
 SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit
 
+# OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel
+# code), and they hold the problem fibtree handed it: the tests that run QRRT get every ASan and
+# UBSan check except the leak check.
+OMPL_QRRT_TESTS := Baselines.OmplQrrt|Baselines.QrrtSolves|Baselines.EachStops
+
 test-asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=address -DFIBTREE_BUILD_PERF=OFF > /dev/null
 	@cmake --build build-asan -j$(JOBS)
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j$(JOBS) -E '$(SLOW_TESTS)'
+	  ctest --output-on-failure -j$(JOBS) -E '$(SLOW_TESTS)|$(OMPL_QRRT_TESTS)'
+	@cd build-asan && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j$(JOBS) -R '$(OMPL_QRRT_TESTS)'
 
 test-tsan: deps
 	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=thread -DFIBTREE_BUILD_PERF=OFF > /dev/null
