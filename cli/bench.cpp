@@ -143,9 +143,8 @@ std::string outcomeOf(const engine::Result& r, bool path_correct) {
   return engine::toString(r.status);
 }
 
-/// Runs the job in this process and describes it as a row (never throws).
-RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double time_limit_s, bool recheck,
-               const std::function<void(const BenchRun&)>& before_run, const std::string& result_json) {
+/// The identity of a run's row (which scenario, planner, run and seed); its outcome is filled later.
+RunRow rowFor(const Entry& e, const PlannerChoice& p, const Job& job, double time_limit_s) {
   RunRow row;
   row.group = e.group;
   row.scenario = e.scenario;
@@ -154,6 +153,13 @@ RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double ti
   row.run = job.run;
   row.seed = job.seed;
   row.time_limit_s = time_limit_s;
+  return row;
+}
+
+/// Runs the job in this process and describes it as a row (never throws).
+RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double time_limit_s, bool recheck,
+               const std::function<void(const BenchRun&)>& before_run, const std::string& result_json) {
+  RunRow row = rowFor(e, p, job, time_limit_s);
   row.status = "none";
   try {
     if (before_run) before_run({e.group, e.scenario, p.name, job.run, job.seed});
@@ -202,14 +208,7 @@ RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double ti
 /// A row for a run that never handed one back.
 RunRow runHereFailed(const Entry& e, const PlannerChoice& p, const Job& job, double time_limit_s, double elapsed_s,
                      const std::string& outcome, const std::string& message) {
-  RunRow row;
-  row.group = e.group;
-  row.scenario = e.scenario;
-  row.planner = p.label;
-  row.threads = p.threads;
-  row.run = job.run;
-  row.seed = job.seed;
-  row.time_limit_s = time_limit_s;
+  RunRow row = rowFor(e, p, job, time_limit_s);
   row.outcome = outcome;
   row.status = "none";
   row.time_s = elapsed_s;
