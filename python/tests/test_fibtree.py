@@ -31,6 +31,14 @@ def multi_disks():
     return fibtree.load("multi-disks")
 
 
+# The solves below test the bindings, not the search: three disks, which decomposition solves on
+# every seed in milliseconds (60 of 60 seeds at 1 and 2 threads, 2026-12-15). Eight disks have
+# seeds that take minutes (the heavy tail of decomposition trees).
+@pytest.fixture(scope="module")
+def three_disks():
+    return fibtree.load("disks-on-square")
+
+
 @pytest.fixture
 def walled_in(tmp_path):
     path = tmp_path / "walled-in.yaml"
@@ -46,25 +54,25 @@ def test_load_a_built_in_scenario(multi_disks):
     assert multi_disks.goal.dtype == np.float64
 
 
-def test_solve_returns_a_path_that_checks(multi_disks):
-    r = fibtree.solve(multi_disks, tree="decomposition", threads=2, time_limit=10, seed=1)
+def test_solve_returns_a_path_that_checks(three_disks):
+    r = fibtree.solve(three_disks, tree="decomposition", threads=2, time_limit=10, seed=1)
     assert r.status == fibtree.Status.Exact, r
     assert r.solved
     assert isinstance(r.path, np.ndarray)
     assert r.path.dtype == np.float64
-    assert r.path.ndim == 2 and r.path.shape[1] == multi_disks.dof and r.path.shape[0] >= 2
-    np.testing.assert_allclose(r.path[0], multi_disks.start, atol=1e-9)
-    assert fibtree.check(multi_disks, r.path), fibtree.check(multi_disks, r.path).reason
-    assert fibtree.check(multi_disks, r.states)
+    assert r.path.ndim == 2 and r.path.shape[1] == three_disks.dof and r.path.shape[0] >= 2
+    np.testing.assert_allclose(r.path[0], three_disks.start, atol=1e-9)
+    assert fibtree.check(three_disks, r.path), fibtree.check(three_disks, r.path).reason
+    assert fibtree.check(three_disks, r.states)
     # Per-node statistics: the root plus one node per robot for a decomposition.
-    assert len(r.nodes) == 1 + len(multi_disks.robots)
+    assert len(r.nodes) == 1 + len(three_disks.robots)
     assert sum(n.vertices for n in r.nodes) == r.vertices
     assert all(n.dimension > 0 for n in r.nodes)
     assert r.nodes[0].first_solution_s >= 0
 
 
-def test_path_is_a_view_not_a_copy(multi_disks):
-    r = fibtree.solve(multi_disks, tree="decomposition", threads=2, time_limit=10, seed=1)
+def test_path_is_a_view_not_a_copy(three_disks):
+    r = fibtree.solve(three_disks, tree="decomposition", threads=2, time_limit=10, seed=1)
     a, b = r.path, r.path
     assert not a.flags.owndata and a.base is not None
     assert np.shares_memory(a, b)  # both view the result's own buffer
@@ -120,18 +128,18 @@ def test_a_stop_token_cancels_from_another_thread(walled_in):
     assert stop.requested
 
 
-def test_a_reused_problem_solves_concurrently(multi_disks):
+def test_a_reused_problem_solves_concurrently(three_disks):
     results = [None, None]
 
     def run(k):
-        results[k] = fibtree.solve(multi_disks, tree="decomposition", time_limit=10, seed=k + 1)
+        results[k] = fibtree.solve(three_disks, tree="decomposition", time_limit=10, seed=k + 1)
 
     threads = [threading.Thread(target=run, args=(k,)) for k in range(2)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    assert all(r.solved and fibtree.check(multi_disks, r.path) for r in results)
+    assert all(r.solved and fibtree.check(three_disks, r.path) for r in results)
 
 
 @pytest.mark.parametrize("kwargs, field", [
