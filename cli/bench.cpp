@@ -54,6 +54,7 @@ struct Config {
   int threads = 1;
   std::string log_name;  ///< OMPL planner name, e.g. "geometric_rrt-2t"
   std::string label;     ///< for the table and the graph's legend
+  bool paper_defaults = false;  ///< "planner:tree:paper": the paper's search, no shortcutting
 };
 
 struct RunRecord {
@@ -64,6 +65,7 @@ struct RunRecord {
   std::uint64_t iterations = 0, vertices = 0, collision_checks = 0;
   std::size_t path_states = 0;  ///< 0: no path (neither exact nor approximate)
   double path_length = 0.0, goal_distance = 0.0;
+  double raw_path_length = 0.0, simplify_time_s = 0.0;  ///< before shortcutting, and its time
   bool correct = false;  ///< the path re-validated from scratch
   double range = 0.0, goal_bias = 0.0;
 
@@ -99,6 +101,8 @@ RunRecord record(const engine::Problem& problem, const engine::Result& r, int ru
   rec.collision_checks = r.collision_checks;
   rec.path_states = r.path.size();
   for (std::size_t i = 1; i < r.path.size(); ++i) rec.path_length += problem.space.distance(r.path[i - 1].data(), r.path[i].data());
+  rec.raw_path_length = r.raw_path.empty() ? rec.path_length : r.raw_path_length;
+  rec.simplify_time_s = r.simplify_time_s;
   rec.goal_distance = r.goal_distance;
   rec.correct = pathIsCorrect(problem, r, resolution);
   rec.range = r.range;
@@ -276,7 +280,8 @@ void writeCsvRow(std::ostream& out, const std::string& scenario, const Config& c
   out << csvField(scenario) << "," << c.planner << "," << c.threads << "," << r.run << "," << r.seed << ","
       << (r.solved() ? 1 : 0) << "," << engine::toString(r.status) << "," << fmt(r.time_s) << "," << r.iterations << ","
       << r.vertices << "," << r.collision_checks << "," << (r.path_states ? fmt(r.path_length) : "") << ","
-      << std::llround(r.iterationsPerSecond()) << "\n";
+      << std::llround(r.iterationsPerSecond()) << "," << (r.path_states ? fmt(r.raw_path_length) : "") << ","
+      << fmt(r.simplify_time_s) << "\n";
 }
 
 // ---- the summary table ---------------------------------------------------------------------------
@@ -296,20 +301,25 @@ void printTable(const Scenario& sc, const BenchOptions& o, const std::vector<Con
   const engine::Problem& p = sc.problem;
   std::printf("\n%s (%s, %zu robots, %d DoF): %d runs per planner, %s s limit, %.3g s in all\n", sc.key.c_str(),
               p.name.c_str(), p.robots.size(), p.space.dof(), o.runs, fmt(o.time_limit_s).c_str(), duration_s);
-  std::printf("  %-30s %7s %8s %10s %10s %10s %12s %12s\n", "planner", "threads", "solved", "median s", "q1 s", "q3 s",
-              "iter/s", "checks/s");
+  std::printf("  %-38s %7s %8s %9s %9s %9s %9s %9s %11s %10s %10s\n", "planner", "threads", "solved", "median s",
+              "q1 s", "q3 s", "p90 s", "max s", "iter/s", "raw len", "length");
   for (std::size_t c = 0; c < configs.size(); ++c) {
-    std::vector<double> times, ips, cps;
+    std::vector<double> times, ips, raw, shortened;
     for (const auto& r : runs[c]) {
-      if (r.solved()) times.push_back(r.time_s);
+      if (r.solved()) {
+        times.push_back(r.time_s);
+        raw.push_back(r.raw_path_length);
+        shortened.push_back(r.path_length);
+      }
       ips.push_back(r.iterationsPerSecond());
-      cps.push_back(r.checksPerSecond());
     }
-    auto cell = [&](double q) { return times.empty() ? std::string("-") : fmt(quantile(times, q), 4); };
+    auto cell = [&](const std::vector<double>& v, double q) { return v.empty() ? std::string("-") : fmt(quantile(v, q), 4); };
     const std::string solved = std::to_string(times.size()) + "/" + std::to_string(runs[c].size());
-    std::printf("  %-30s %7d %8s %10s %10s %10s %12.0f %12.0f\n", configs[c].planner.c_str(), configs[c].threads,
-                solved.c_str(), cell(0.5).c_str(), cell(0.25).c_str(), cell(0.75).c_str(), quantile(ips, 0.5),
-                quantile(cps, 0.5));
+    // Path lengths: medians over the solved runs, before and after shortcutting.
+    std::printf("  %-38s %7d %8s %9s %9s %9s %9s %9s %11.0f %10s %10s\n", configs[c].planner.c_str(), configs[c].threads,
+                solved.c_str(), cell(times, 0.5).c_str(), cell(times, 0.25).c_str(), cell(times, 0.75).c_str(),
+                cell(times, 0.9).c_str(), cell(times, 1.0).c_str(), quantile(ips, 0.5), cell(raw, 0.5).c_str(),
+                cell(shortened, 0.5).c_str());
   }
   std::fflush(stdout);
 }
@@ -428,17 +438,26 @@ int runBench(const BenchOptions& options) {
   std::vector<Config> configs;
   for (int t : options.threads)
     for (const auto& name : options.planners) {
-      // "planner[:tree]", e.g. fibration-rrt:decomposition; the tree only matters to Fibration-RRT.
+      // "planner[:tree[:paper]]", e.g. fibration-rrt:decomposition:paper; the tree only matters to
+      // Fibration-RRT; "paper" runs the paper's search exactly (PlannerSettings::paper_defaults).
       const auto colon = name.find(':');
       const auto kind = engine::parsePlanner(name.substr(0, colon));
       if (!kind) return badInput("unknown planner '" + name + "'");
       auto tree = engine::TreeChoice::Scenario;
+      bool paper = false;
       if (colon != std::string::npos) {
-        const auto parsed = engine::parseTreeChoice(name.substr(colon + 1));
+        std::string tree_name = name.substr(colon + 1);
+        if (const auto second = tree_name.find(':'); second != std::string::npos) {
+          if (tree_name.substr(second + 1) != "paper")
+            return badInput("unknown mode in '" + name + "' (only 'paper' may follow the tree)");
+          paper = true;
+          tree_name.resize(second);
+        }
+        const auto parsed = engine::parseTreeChoice(tree_name);
         if (!parsed) return badInput("unknown tree in '" + name + "' (scenario, none, decomposition, prioritization)");
         tree = *parsed;
       }
-      Config c{*kind, tree, name, t, "geometric_" + name, name};
+      Config c{*kind, tree, name, t, "geometric_" + name, name, paper};
       if (options.threads.size() > 1) {
         const std::string n = std::to_string(t);
         c.log_name.append("-").append(n).append("t");
@@ -468,7 +487,7 @@ int runBench(const BenchOptions& options) {
   std::ofstream csv(csv_path);
   if (!csv) throw std::runtime_error(csv_path + ": cannot write the run table");
   csv << "scenario,planner,threads,run,seed,solved,status,time_s,iterations,vertices,collision_checks,path_length,"
-         "iterations_per_s\n";
+         "iterations_per_s,raw_path_length,simplify_time_s\n";
 
   Progress progress(options.progress);
   for (const Scenario& sc : scenarios) {
@@ -485,6 +504,7 @@ int runBench(const BenchOptions& options) {
         settings.time_limit_s = options.time_limit_s;
         settings.seed = options.seed + static_cast<std::uint64_t>(k);
         settings.threads = configs[c].threads;
+        settings.paper_defaults = configs[c].paper_defaults;
         settings.use_scenario_overrides = false;  // the paper's benchmarks use the planners' defaults
         progress.running(configs[c].label, k + 1, options.runs);
         const engine::Result result = engine::solve(sc.problem, settings);

@@ -61,6 +61,11 @@ struct SolveOptions {
   std::optional<std::size_t> max_vertices;
   std::optional<double> max_memory_mb;
   bool quiet = false;
+  // Issue 13: tracing, the paper's mode, shortcutting.
+  std::string trace;
+  bool paper_defaults = false;
+  bool no_simplify = false;
+  double simplify_time_s = 1.0;
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -124,6 +129,10 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.selector_set = o.selector_given;
   if (const std::string error = applyTreeOptions(o.tree, o.goal_mode, o.selector, settings); !error.empty())
     return badInput(error);
+  settings.paper_defaults = o.paper_defaults;
+  settings.simplify = !o.no_simplify;
+  settings.simplify_time_s = o.simplify_time_s;
+  settings.trace_path = o.trace;
   // The solve ends early enough to write the result files within the budget as well.
   scheduler::StopToken stop;
   stop.setDeadline(call_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
@@ -148,6 +157,9 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
     std::printf("path         %zu states, length %.3f (%s metric)\n", result.path.size(),
                 json["path_length"].get<double>(),
                 problem.space.metric() == spaces::Metric::LInfinity ? "L-infinity" : "L2");
+    if (!result.raw_path.empty())
+      std::printf("shortened    from %zu states, length %.3f, in %.3f s\n", result.raw_path.size(),
+                  result.raw_path_length, result.simplify_time_s);
     if (result.nodes.size() > 1) {
       std::printf("tree         %s, %zu nodes\n", engine::toString(settings.tree), result.nodes.size());
       for (const auto& n : result.nodes)
@@ -291,6 +303,12 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--deterministic", solve.deterministic,
                       "Bit-identical results for a seed at any thread count (fibration-rrt)");
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
+  solve_cmd->add_option("--trace", solve.trace, "Write a JSON-lines trace of the Fibration-RRT search to this file");
+  solve_cmd->add_flag("--paper-defaults", solve.paper_defaults,
+                      "The paper's search exactly (no tail remedies, no shortcutting)");
+  solve_cmd->add_flag("--no-simplify", solve.no_simplify, "Return the planner's path as it is (no shortcutting)");
+  solve_cmd->add_option("--simplify-time", solve.simplify_time_s, "Time budget for shortcutting the path, seconds (default 1)")
+      ->check(numberAtLeast(0, true));
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
   bool tree_dot = false;

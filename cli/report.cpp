@@ -34,6 +34,9 @@ nlohmann::json resultToJson(const engine::Problem& problem, const engine::Result
   }
   j["path"] = path;
   j["path_length"] = length;
+  // Before shortcutting (equal to path_length when nothing was shortened), and its time.
+  j["raw_path_length"] = result.raw_path.empty() ? length : result.raw_path_length;
+  j["simplify_time_s"] = result.simplify_time_s;
   nlohmann::json nodes = nlohmann::json::array();
   for (const auto& n : result.nodes)
     nodes.push_back({{"dimension", n.dimension}, {"vertices", n.vertices}, {"iterations", n.iterations},

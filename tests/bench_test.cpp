@@ -77,7 +77,7 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
   ASSERT_TRUE(std::getline(in, header));
   EXPECT_EQ(header,
             "scenario,planner,threads,run,seed,solved,status,time_s,iterations,vertices,collision_checks,path_length,"
-            "iterations_per_s");
+            "iterations_per_s,raw_path_length,simplify_time_s");
   int rows = 0;
   while (std::getline(in, line))
     if (!line.empty()) {

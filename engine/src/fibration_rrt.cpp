@@ -9,6 +9,7 @@
 #include "fibtree/scheduler/quantum_sizer.hpp"
 #include "node_planner.hpp"
 #include "restriction.hpp"
+#include "search_trace.hpp"
 #include "section_search.hpp"
 
 namespace fibtree::engine::detail {
@@ -65,7 +66,7 @@ struct alignas(64) WorkerState {
 template <class SectionFn, class SolvedFn>
 void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlanner>>& planners,
                const PlannerSettings& settings, scheduler::StopToken& stop, std::vector<WorkerState>& workers,
-               scheduler::QuantumSizer& sizer, SectionFn&& sectionSearch, SolvedFn&& noteSolved) {
+               scheduler::QuantumSizer& sizer, SectionFn&& sectionSearch, SolvedFn&& noteSolved, SearchTrace* trace) {
   struct Slot {
     int node = 0;
     std::uint64_t quantum = 0, iterations = 0;  // what to run
@@ -121,6 +122,7 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
       sizer.record(slot.node, slot.done);
       sched.setQuantumIterations(slot.node, sizer.iterations(slot.node));
       noteSolved(slot.node);
+      if (trace) trace->quantumDone(slot.node);
     }
     noteSolved(0);
   }
@@ -174,6 +176,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     setup.max_vertices = settings.max_vertices;
     setup.budget = budget;
     setup.stop_when_solved = i == 0;
+    setup.publish_alternatives = i != 0 && !settings.paper_defaults && settings.alternative_paths;
+    setup.shortcut_published = i != 0 && !settings.paper_defaults && settings.shortcut_child_paths;
+    setup.goal_check_partial = !settings.paper_defaults;
+    if (!settings.paper_defaults && settings.block_moves > 0.0 && node.children.size() > 1) {
+      for (int c : node.children) setup.move_blocks.push_back(tree.childAxesInParent(c));
+      setup.block_move_probability = settings.block_moves;
+    }
+    setup.shortcut_seed = spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x5c);
     if (!children.empty()) setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }
@@ -194,6 +204,16 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     started[i].store(false);
     first_solution_s[i].store(-1.0);
   }
+  std::unique_ptr<SearchTrace> trace;
+  if (!settings.trace_path.empty()) {
+    try {
+      trace = std::make_unique<SearchTrace>(settings.trace_path, settings.trace_interval_s, tree, planners);
+    } catch (const std::runtime_error& e) {
+      result.status = Status::InvalidInput;
+      result.message = e.what();
+      return;
+    }
+  }
   const auto t0 = Clock::now();
   auto planner_of = [&](int id) -> NodePlanner& { return *planners[id]; };
   auto noteSolved = [&](int id) {
@@ -209,11 +229,15 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!started[id].exchange(true) && settings.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
-      SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
+      const std::size_t before = planner_of(id).vertices();
+      const auto started_at = Clock::now();
+      const bool reached = SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
+      if (trace)
+        trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
     }
   };
   if (settings.deterministic) {
-    runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved);
+    runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved, trace.get());
   } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
     NodePlanner& planner = *planners[id];
     WorkerState& w = workers[static_cast<std::size_t>(worker)];
@@ -232,6 +256,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     }
     sched.setVertexCount(id, planner.vertices());
     noteSolved(id);
+    if (trace) trace->quantumDone(id);
   }, arenaChoice(settings));
 
   for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
@@ -243,6 +268,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
                             planners[i]->iterations(), first_solution_s[i].load()});
   }
   const NodePlanner& root = *planners[0];
+  if (trace) trace->finish(root.solved() ? "solved" : "unsolved");
   if (root.solved()) {
     result.status = Status::Exact;
     result.path = root.path();

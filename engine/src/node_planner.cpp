@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fibtree/engine/shortcut.hpp"
+
 namespace fibtree::engine {
 
 void PathSnapshot::at(const spaces::Space& space, double s, double* out) const {
@@ -41,19 +43,57 @@ NodePlanner::NodePlanner(NodeSetup setup)
   if (setup_.goal->satisfied(setup_.start.data())) publishSolution(0);
 }
 
-NodePlanner::~NodePlanner() { delete solution_.load(); }
+NodePlanner::~NodePlanner() {
+  const std::size_t n = path_count_.load();
+  for (std::size_t i = 0; i < n; ++i) delete paths_[i].load();
+}
 
-void NodePlanner::publishSolution(VertexId goal_vertex) {
-  VertexId none = kNoVertex;
-  if (!goal_vertex_.compare_exchange_strong(none, goal_vertex, std::memory_order_acq_rel)) return;
-  // Only the thread that won the race builds and publishes the snapshot.
+PathSnapshot* NodePlanner::snapshotTo(VertexId goal_vertex) const {
   auto* snapshot = new PathSnapshot;
   snapshot->states = pathTo(goal_vertex);
+  if (setup_.shortcut_published && snapshot->states.size() > 2) {
+    ShortcutSettings shortcut;
+    shortcut.time_limit_s = 1e9;  // bounded by attempts: the same for every run of a seed
+    shortcut.max_failures = 60;
+    shortcut.max_attempts = 600;
+    shortcut.seed = spaces::streamSeed(setup_.shortcut_seed, path_count_.load(std::memory_order_relaxed));
+    snapshot->states = shortcutPath(*setup_.motion, std::move(snapshot->states), shortcut).path;
+  }
   snapshot->cumulative.push_back(0.0);
   for (std::size_t i = 1; i < snapshot->states.size(); ++i)
     snapshot->cumulative.push_back(snapshot->cumulative.back() +
                                    space_.distance(snapshot->states[i - 1].data(), snapshot->states[i].data()));
+  return snapshot;
+}
+
+void NodePlanner::publishSolution(VertexId goal_vertex) {
+  VertexId none = kNoVertex;
+  if (!goal_vertex_.compare_exchange_strong(none, goal_vertex, std::memory_order_acq_rel)) return;
+  // Only the thread that won the race builds and publishes the snapshot; it is path 0.
+  while (publishing_.exchange(true, std::memory_order_acquire)) {
+  }
+  const PathSnapshot* snapshot = snapshotTo(goal_vertex);
+  paths_[0].store(snapshot, std::memory_order_release);
+  path_count_.store(1, std::memory_order_release);
+  next_alternative_at_.store(static_cast<std::size_t>(static_cast<double>(store_.size()) * setup_.alternative_growth) + 1,
+                             std::memory_order_relaxed);
   solution_.store(snapshot, std::memory_order_release);
+  publishing_.store(false, std::memory_order_release);
+}
+
+void NodePlanner::maybePublishAlternative(VertexId goal_vertex) {
+  if (!setup_.publish_alternatives || !solved()) return;
+  const std::size_t size = store_.size();
+  if (size < next_alternative_at_.load(std::memory_order_relaxed)) return;
+  if (publishing_.exchange(true, std::memory_order_acquire)) return;  // another thread publishes
+  const std::size_t count = path_count_.load(std::memory_order_relaxed);
+  if (count >= 1 && count < kMaxPaths && size >= next_alternative_at_.load(std::memory_order_relaxed)) {
+    paths_[count].store(snapshotTo(goal_vertex), std::memory_order_release);
+    path_count_.store(count + 1, std::memory_order_release);
+    next_alternative_at_.store(static_cast<std::size_t>(static_cast<double>(size) * setup_.alternative_growth) + 1,
+                               std::memory_order_relaxed);
+  }
+  publishing_.store(false, std::memory_order_release);
 }
 
 void NodePlanner::drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const {
@@ -77,6 +117,11 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
     const VertexId near = index_.nearest(sample, &d, &scratch.distance_evaluations);
     if (!(d > 0.0)) continue;  // the sample is already in the tree
     const double* near_state = store_.state(near);
+    if (!setup_.move_blocks.empty() && rng.uniform01() < setup_.block_move_probability) {
+      keepAllBlocksBut(static_cast<std::size_t>(rng.below(setup_.move_blocks.size())), near_state, sample);
+      d = space_.distance(near_state, sample);
+      if (!(d > 0.0)) continue;
+    }
     const double* target = sample;
     if (d > setup_.range) {
       space_.interpolate(near_state, sample, setup_.range / d, extended);
@@ -94,16 +139,26 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
       break;
     }
     index_.update();
-    if (!solved() && setup_.goal->satisfied(target)) {
-      publishSolution(id);
-      if (setup_.stop_when_solved) {
-        ++done;
-        break;
+    if (setup_.goal->satisfied(target)) {
+      if (solved()) {
+        maybePublishAlternative(id);
+      } else {
+        publishSolution(id);
+        if (setup_.stop_when_solved) {
+          ++done;
+          break;
+        }
       }
     }
   }
   iterations_.fetch_add(done, std::memory_order_relaxed);
   return done;
+}
+
+void NodePlanner::keepAllBlocksBut(std::size_t moving, const double* near_state, double* sample) const {
+  for (std::size_t b = 0; b < setup_.move_blocks.size(); ++b)
+    if (b != moving)
+      for (int a : setup_.move_blocks[b]) sample[a] = near_state[a];
 }
 
 std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
@@ -128,6 +183,11 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
       }
     }
     if (!(d > 0.0)) continue;
+    if (!setup_.move_blocks.empty() && rng.uniform01() < setup_.block_move_probability) {
+      keepAllBlocksBut(static_cast<std::size_t>(rng.below(setup_.move_blocks.size())), near_state, sample);
+      d = space_.distance(near_state, sample);
+      if (!(d > 0.0)) continue;
+    }
     const double* target = sample;
     if (d > setup_.range) {
       space_.interpolate(near_state, sample, setup_.range / d, extended);
@@ -164,9 +224,13 @@ void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
     }
     index_.update();
     buffer.merged_ids.push_back(id);
-    if (!solved() && setup_.goal->satisfied(state)) {
-      publishSolution(id);
-      if (setup_.stop_when_solved) return;
+    if (setup_.goal->satisfied(state)) {
+      if (solved()) {
+        maybePublishAlternative(id);
+      } else {
+        publishSolution(id);
+        if (setup_.stop_when_solved) return;
+      }
     }
   }
 }
@@ -190,6 +254,12 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
         if (id != kNoVertex) {
           index_.update();
           last = id;
+          // The valid part of a segment into the goal region may end inside it (the paper's code
+          // never looked, and such a root could sit in its goal region unsolved for minutes).
+          if (setup_.goal_check_partial && setup_.goal->satisfied(partial.data())) {
+            publishSolution(id);
+            if (reached_goal) *reached_goal = true;
+          }
         } else {
           refundVertex();
         }

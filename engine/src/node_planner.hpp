@@ -4,6 +4,7 @@
 // Threading: expand() may run on several threads at once (each with its own Rng, context and
 // scratch); they share the tree store and the nearest-neighbour index. The first solution path
 // is published once as an immutable snapshot that other nodes' samplers read without locks.
+#include <array>
 #include <atomic>
 #include <memory>
 #include <vector>
@@ -133,6 +134,25 @@ struct NodeSetup {
   /// The root stops at its first solution; nodes below keep growing so that restriction
   /// sampling over their trees eventually covers their whole spaces (completeness).
   bool stop_when_solved = true;
+  /// A solved node that keeps growing publishes the path to a later goal vertex as well, each
+  /// time its tree has grown by `alternative_growth` x since the last one (up to kMaxPaths), so
+  /// that restriction sampling above is not held to the first path (issue 13; off in the
+  /// paper's mode).
+  bool publish_alternatives = false;
+  double alternative_growth = 2.0;
+  /// Shortcut each published path (engine/shortcut.hpp, bounded by attempts, not time, so that a
+  /// seed keeps its result) before the node above sees it: a wandering RRT path crosses other
+  /// robots' starts, goals and lanes, which no section search or restriction can undo (issue 13).
+  bool shortcut_published = false;
+  /// Parallel fibrations: with probability `block_move_probability` an iteration moves only one
+  /// block of coordinates (one child's, drawn uniformly) towards the sample and keeps the others
+  /// at the nearest vertex's values. With all robots moving at once, extensions of a many-robot
+  /// root collide almost always once the robots must get out of each other's way (issue 13).
+  std::vector<std::vector<int>> move_blocks;
+  double block_move_probability = 0.0;
+  /// addChain() also tests the valid prefix it keeps of a blocked segment against the goal.
+  bool goal_check_partial = false;
+  std::uint64_t shortcut_seed = 0;
 };
 
 class NodePlanner {
@@ -172,6 +192,11 @@ class NodePlanner {
 
   /// The published first solution, or null. Immutable once non-null.
   const PathSnapshot* solution() const { return solution_.load(std::memory_order_acquire); }
+  static constexpr std::size_t kMaxPaths = 32;
+  /// Published solution paths: the first, then alternatives (publish_alternatives). Path i of
+  /// [0, publishedPaths()) is immutable and lives as long as the planner.
+  std::size_t publishedPaths() const { return path_count_.load(std::memory_order_acquire); }
+  const PathSnapshot* publishedPath(std::size_t i) const { return paths_[i].load(std::memory_order_acquire); }
   /// States from the start to the goal vertex (or to the vertex nearest the goal when unsolved).
   std::vector<std::vector<double>> path() const;
   /// Distance from the path's end to the goal region.
@@ -189,6 +214,11 @@ class NodePlanner {
   /// Goal sample with probability goal_bias, else the node's sampler (uniform at a leaf).
   void drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const;
   void publishSolution(VertexId goal_vertex);
+  /// Copies every move block but `moving` from the nearest vertex into the sample.
+  void keepAllBlocksBut(std::size_t moving, const double* near_state, double* sample) const;
+  /// A later vertex in the goal region of a solved node: publishes its path when due.
+  void maybePublishAlternative(VertexId goal_vertex);
+  PathSnapshot* snapshotTo(VertexId goal_vertex) const;
   std::vector<std::vector<double>> pathTo(VertexId v) const;
   /// Books one more vertex against the budget (true when there is none).
   bool chargeVertex() { return !setup_.budget || setup_.budget->charge(bytes_per_vertex_); }
@@ -203,6 +233,10 @@ class NodePlanner {
   // Read on every iteration by every worker of the node: kept off the line of the counter below.
   alignas(64) std::atomic<VertexId> goal_vertex_{kNoVertex};
   std::atomic<const PathSnapshot*> solution_{nullptr};
+  std::array<std::atomic<const PathSnapshot*>, kMaxPaths> paths_{};
+  std::atomic<std::size_t> path_count_{0};
+  std::atomic<bool> publishing_{false};            ///< one alternative publisher at a time
+  std::atomic<std::size_t> next_alternative_at_{0};  ///< tree size at which the next one is due
   alignas(64) std::atomic<std::uint64_t> iterations_{0};  ///< added to once per quantum
   std::size_t fixed_bytes_ = 0, bytes_per_vertex_ = 0;
 };

@@ -7,6 +7,7 @@
 #include "fibration_rrt.hpp"
 #include "node_planner.hpp"
 #include "ompl_bridge.hpp"
+#include "shortcut_step.hpp"
 
 namespace fibtree::engine {
 
@@ -271,6 +272,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
       finishUnsolved(node, problem, stop.reason(), result);
     }
   }
+  detail::shortenSolvedPath(settings, *motion, deadline, external_stop, result);
   result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

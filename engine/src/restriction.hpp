@@ -34,6 +34,9 @@ class RestrictionSampler final : public NodeSampler {
     const spaces::Space& space = child.space();
     const PathSnapshot* path = child.solution();
     if (path && rng.uniform01() < path_bias_) {
+      // Alternatives exist only outside the paper's mode: its random stream stays as it was.
+      if (const std::size_t paths = child.publishedPaths(); paths > 1)
+        path = child.publishedPath(static_cast<std::size_t>(rng.below(paths)));
       path->sampleUniform(space, rng, out);
       space.sampleUniformNear(rng, out, path_radius_, out);
       return;

@@ -83,6 +83,23 @@ struct PlannerSettings {
   int max_permutations = 10;           ///< parallel section search: robot orders tried
   /// Set when the caller chose these explicitly: the scenario's planner_settings then yield.
   bool goal_mode_set = false, selector_set = false, section_search_set = false;
+
+  // Search tails, tracing and path shortcutting (issue 13; docs/DESIGN.md "Search tails").
+  /// The paper's search exactly as first landed (bit-identical at one thread): none of the tail
+  /// remedies below, and no shortcutting.
+  bool paper_defaults = false;
+  /// Solved nodes below the root publish alternative solution paths as they keep growing.
+  bool alternative_paths = true;
+  /// Parallel fibrations: the share of iterations that move one child's coordinates only.
+  double block_moves = 0.5;
+  /// Nodes below the root shortcut their solution paths before the node above uses them.
+  bool shortcut_child_paths = true;
+  /// Shorten the returned path (engine/shortcut.hpp) within `simplify_time_s` of the time limit.
+  bool simplify = true;
+  double simplify_time_s = 1.0;
+  /// Write a JSON-lines trace of the Fibration-RRT search here (empty: none), every interval.
+  std::string trace_path;
+  double trace_interval_s = 0.05;
 };
 
 struct NodeStats {
@@ -109,6 +126,11 @@ struct Result {
   double goal_bias = 0.0;
   std::vector<NodeStats> nodes;
   std::string message;  ///< why the input was invalid, if it was
+  // Shortcutting (issue 13): lengths in the space's metric; equal when nothing was shortened.
+  double raw_path_length = 0.0;  ///< the planner's path, before shortcutting
+  double path_length = 0.0;      ///< the returned path
+  double simplify_time_s = 0.0;
+  std::vector<std::vector<double>> raw_path;  ///< the planner's path when it was shortened, else empty
 
   bool solved() const { return status == Status::Exact; }
 };

@@ -1,0 +1,46 @@
+#pragma once
+// Path shortcutting for multi-robot paths that keeps the robots clear of each other.
+//
+// Two moves, each checked segment by segment with the planner's own motion validator (the same
+// checker, robot pairs and safety margin), and kept only when the path gets no longer:
+//   1. random shortcuts on the root space: two random points along the path joined straight;
+//   2. per-robot partial shortcuts: between two random waypoints, one robot's coordinates are
+//      interpolated straight while every other robot keeps its coordinates at each waypoint,
+//      i.e. its timing (a robot that waited for another still waits).
+// The first and last states never change, so the path still starts at the start and ends in the
+// goal region. Lengths are in the space's metric.
+//
+// Threading: shortcutPath() is a pure function of its arguments (and the seed); call it from any
+// thread, one context per call.
+#include <cstdint>
+#include <vector>
+
+#include "fibtree/collision/checker.hpp"
+#include "fibtree/scheduler/stop_token.hpp"
+
+namespace fibtree::engine {
+
+struct ShortcutSettings {
+  double time_limit_s = 1.0;  ///< wall-clock budget (also ends at `stop`)
+  std::uint64_t seed = 0;
+  /// Stop early after this many attempts in a row that gained nothing (both moves together).
+  int max_failures = 400;
+  std::uint64_t max_attempts = 1u << 20;  ///< bound independent of the clock (tests use it)
+};
+
+struct ShortcutResult {
+  std::vector<std::vector<double>> path;
+  double length_before = 0.0, length_after = 0.0;
+  double seconds = 0.0;
+  std::uint64_t attempts = 0, accepted = 0;
+};
+
+/// Length of a path of states in the space's metric.
+double pathLength(const spaces::Space& space, const std::vector<std::vector<double>>& path);
+
+/// Shortens `path` (valid under `motion`); see the file comment. Paths of fewer than 3 states are
+/// returned as they are.
+ShortcutResult shortcutPath(const collision::MotionValidator& motion, std::vector<std::vector<double>> path,
+                            const ShortcutSettings& settings, const scheduler::StopToken* stop = nullptr);
+
+}  // namespace fibtree::engine

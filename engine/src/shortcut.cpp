@@ -1,0 +1,202 @@
+#include "fibtree/engine/shortcut.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "fibtree/spaces/rng.hpp"
+#include "shortcut_step.hpp"
+
+namespace fibtree::engine {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Path = std::vector<std::vector<double>>;
+
+// Cumulative lengths: out[i] = length from path[0] to path[i].
+std::vector<double> cumulativeLengths(const spaces::Space& space, const Path& path) {
+  std::vector<double> out(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    out[i] = out[i - 1] + space.distance(path[i - 1].data(), path[i].data());
+  return out;
+}
+
+// The point at arc length s: segment index i (s lies on path[i] -> path[i + 1]) and the state.
+std::size_t pointAt(const spaces::Space& space, const Path& path, const std::vector<double>& cum, double s,
+                    std::vector<double>& out) {
+  const auto it = std::upper_bound(cum.begin(), cum.end(), s);
+  std::size_t i = it == cum.begin() ? 0 : static_cast<std::size_t>(it - cum.begin()) - 1;
+  i = std::min(i, path.size() - 2);
+  const double seg = cum[i + 1] - cum[i];
+  const double t = seg > 0.0 ? std::clamp((s - cum[i]) / seg, 0.0, 1.0) : 0.0;
+  out.resize(path[i].size());
+  space.interpolate(path[i].data(), path[i + 1].data(), t, out.data());
+  return i;
+}
+
+class Shortcutter {
+ public:
+  Shortcutter(const collision::MotionValidator& motion, const ShortcutSettings& settings,
+              const scheduler::StopToken* stop)
+      : motion_(motion), space_(motion.checker().space()), settings_(settings), stop_(stop),
+        rng_(spaces::streamSeed(settings.seed, 0x5c07)),
+        deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(std::min(settings.time_limit_s, 1e6)))) {
+    if (stop) ctx_.interrupt = {[](const void* t) { return static_cast<const scheduler::StopToken*>(t)->stopRequested(); }, stop};
+    for (int g = 0; g < space_.groupCount(); ++g) {
+      std::vector<int> axes;
+      for (const auto& c : space_.components())
+        if (c.group == g)
+          for (int a = 0; a < c.size; ++a) axes.push_back(c.offset + a);
+      if (!axes.empty()) group_axes_.push_back(std::move(axes));
+    }
+  }
+
+  void run(Path& path, ShortcutResult& result) {
+    int failures = 0;
+    while (path.size() >= 3 && failures < settings_.max_failures && result.attempts < settings_.max_attempts &&
+           !outOfTime()) {
+      // Alternate the two moves; per-robot moves only make sense with more than one robot.
+      const bool partial = group_axes_.size() > 1 && (result.attempts % 2 == 1);
+      ++result.attempts;
+      const bool gained = partial ? robotShortcut(path) : rootShortcut(path);
+      if (gained) {
+        ++result.accepted;
+        failures = 0;
+      } else {
+        ++failures;
+      }
+    }
+  }
+
+ private:
+  bool outOfTime() const { return (stop_ && stop_->stopRequested()) || Clock::now() >= deadline_; }
+
+  bool valid(const double* a, const double* b) { return motion_.checkMotion(a, b, ctx_); }
+
+  // Two random points along the path joined straight; the pieces of the old segments they sit on
+  // are re-checked as well (new segments, whatever they lie on).
+  bool rootShortcut(Path& path) {
+    const std::vector<double> cum = cumulativeLengths(space_, path);
+    const double total = cum.back();
+    if (!(total > 0.0)) return false;
+    double s1 = rng_.uniform(0.0, total), s2 = rng_.uniform(0.0, total);
+    if (s1 > s2) std::swap(s1, s2);
+    std::vector<double> a, b;
+    const std::size_t i = pointAt(space_, path, cum, s1, a);
+    const std::size_t j = pointAt(space_, path, cum, s2, b);
+    if (j <= i) return false;  // on one segment: already straight
+    const double old_length = s2 - s1;
+    const double new_length = space_.distance(a.data(), b.data());
+    if (!(new_length < old_length * (1.0 - 1e-9))) return false;
+    // path[i] -> a -> b -> path[j + 1]; a and b may coincide with path[i] / path[j + 1].
+    const bool keep_a = space_.distance(path[i].data(), a.data()) > 0.0;
+    const bool keep_b = space_.distance(b.data(), path[j + 1].data()) > 0.0;
+    if (keep_a && !valid(path[i].data(), a.data())) return false;
+    if (!valid(keep_a ? a.data() : path[i].data(), b.data())) return false;
+    if (keep_b && !valid(b.data(), path[j + 1].data())) return false;
+    Path next(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+    if (keep_a) next.push_back(a);
+    if (keep_b) next.push_back(b);
+    next.insert(next.end(), path.begin() + static_cast<std::ptrdiff_t>(j) + 1, path.end());
+    // The replaced stretch s1..s2 became one straight segment: never longer (checked anyway).
+    if (pathLength(space_, next) > cum.back()) return false;
+    path.swap(next);
+    return true;
+  }
+
+  // One robot straight between waypoints i and j, the others keeping their states (and so their
+  // timing) at every waypoint in between.
+  bool robotShortcut(Path& path) {
+    const std::size_t n = path.size();
+    std::size_t i = static_cast<std::size_t>(rng_.below(n)), j = static_cast<std::size_t>(rng_.below(n));
+    if (i > j) std::swap(i, j);
+    if (j < i + 2) return false;
+    const std::vector<int>& axes = group_axes_[static_cast<std::size_t>(rng_.below(group_axes_.size()))];
+    const std::vector<double> cum = cumulativeLengths(space_, path);
+    const double span = cum[j] - cum[i];
+    std::vector<double> straight(path[i].size());
+    Path window;  // new states i+1 .. j-1
+    for (std::size_t k = i + 1; k < j; ++k) {
+      const double t = span > 0.0 ? (cum[k] - cum[i]) / span : static_cast<double>(k - i) / static_cast<double>(j - i);
+      space_.interpolate(path[i].data(), path[j].data(), t, straight.data());
+      std::vector<double> q = path[k];
+      for (int a : axes) q[static_cast<std::size_t>(a)] = straight[static_cast<std::size_t>(a)];
+      window.push_back(std::move(q));
+    }
+    // Keep it only if the whole path gets shorter in the space's metric.
+    double old_length = cum[j] - cum[i], new_length = 0.0;
+    const double* prev = path[i].data();
+    for (const auto& q : window) {
+      new_length += space_.distance(prev, q.data());
+      prev = q.data();
+    }
+    new_length += space_.distance(prev, path[j].data());
+    if (!(new_length < old_length * (1.0 - 1e-9))) return false;
+    prev = path[i].data();
+    for (const auto& q : window) {
+      if (!valid(prev, q.data())) return false;
+      prev = q.data();
+    }
+    if (!valid(prev, path[j].data())) return false;
+    for (std::size_t k = i + 1; k < j; ++k) path[k] = std::move(window[k - i - 1]);
+    return true;
+  }
+
+  const collision::MotionValidator& motion_;
+  const spaces::Space& space_;
+  const ShortcutSettings& settings_;
+  const scheduler::StopToken* stop_;
+  spaces::Rng rng_;
+  Clock::time_point deadline_;
+  collision::CollisionContext ctx_;
+  std::vector<std::vector<int>> group_axes_;
+};
+
+}  // namespace
+
+double pathLength(const spaces::Space& space, const std::vector<std::vector<double>>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += space.distance(path[i - 1].data(), path[i].data());
+  return length;
+}
+
+ShortcutResult shortcutPath(const collision::MotionValidator& motion, std::vector<std::vector<double>> path,
+                            const ShortcutSettings& settings, const scheduler::StopToken* stop) {
+  const auto t0 = Clock::now();
+  ShortcutResult result;
+  const spaces::Space& space = motion.checker().space();
+  result.length_before = pathLength(space, path);
+  Shortcutter(motion, settings, stop).run(path, result);
+  result.length_after = pathLength(space, path);
+  result.path = std::move(path);
+  result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace fibtree::engine
+
+namespace fibtree::engine::detail {
+
+void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionValidator& motion,
+                       std::chrono::steady_clock::time_point deadline, const scheduler::StopToken* caller,
+                       Result& result) {
+  result.raw_path_length = result.path_length = pathLength(motion.checker().space(), result.path);
+  if (!result.solved() || settings.paper_defaults || !settings.simplify || settings.simplify_time_s <= 0.0) return;
+  // A token of its own: the solve's token has tripped (Solved); the caller's deadline still holds.
+  scheduler::StopToken stop;
+  Clock::time_point end = std::min(deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                                std::chrono::duration<double>(settings.simplify_time_s)));
+  if (caller) end = std::min(end, caller->deadline());
+  stop.setDeadline(end);
+  ShortcutSettings shortcut;
+  shortcut.time_limit_s = settings.simplify_time_s;
+  shortcut.seed = settings.seed;
+  ShortcutResult shortened = shortcutPath(motion, result.path, shortcut, &stop);
+  result.simplify_time_s = shortened.seconds;
+  if (!(shortened.length_after < shortened.length_before)) return;
+  result.raw_path = std::move(result.path);
+  result.path = std::move(shortened.path);
+  result.path_length = shortened.length_after;
+}
+
+}  // namespace fibtree::engine::detail
