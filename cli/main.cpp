@@ -66,6 +66,10 @@ struct SolveOptions {
   bool paper_defaults = false;
   bool no_simplify = false;
   double simplify_time_s = 1.0;
+  // Each tail remedy alone (for measuring them one by one).
+  bool no_alternative_paths = false, no_child_shortcuts = false;
+  std::optional<double> block_moves;
+  std::optional<std::uint64_t> restart_unit;
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -133,6 +137,10 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.simplify = !o.no_simplify;
   settings.simplify_time_s = o.simplify_time_s;
   settings.trace_path = o.trace;
+  settings.alternative_paths = !o.no_alternative_paths;
+  settings.shortcut_child_paths = !o.no_child_shortcuts;
+  if (o.block_moves) settings.block_moves = *o.block_moves;
+  if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
   // The solve ends early enough to write the result files within the budget as well.
   scheduler::StopToken stop;
   stop.setDeadline(call_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
@@ -309,6 +317,15 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--no-simplify", solve.no_simplify, "Return the planner's path as it is (no shortcutting)");
   solve_cmd->add_option("--simplify-time", solve.simplify_time_s, "Time budget for shortcutting the path, seconds (default 1)")
       ->check(numberAtLeast(0, true));
+  solve_cmd->add_flag("--no-alternative-paths", solve.no_alternative_paths,
+                      "Solved nodes publish only their first path (tail remedy off)");
+  solve_cmd->add_flag("--no-child-shortcuts", solve.no_child_shortcuts,
+                      "Nodes below the root publish their paths unshortened (tail remedy off)");
+  solve_cmd->add_option("--block-moves", solve.block_moves,
+                        "Share of a parallel fibration's iterations that move one child only (default 0.5; 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
+  solve_cmd->add_option("--restart-unit", solve.restart_unit,
+                        "Root restarts after unit x luby(k) iterations (default 2000; 0: never)");
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
   bool tree_dot = false;

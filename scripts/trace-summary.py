@@ -23,7 +23,7 @@ def main():
     samples = [l for l in lines if l["event"] == "sample"]
     step = max(1, len(samples) // args.rows)
     print(f"{'t s':>7} {'root it%':>8} {'root acc':>8} {'root V':>7} {'kids it%':>8} {'kids acc':>8} "
-          f"{'goal d':>8} {'min prog':>8} {'mean prog':>9} {'paths':>5}")
+          f"{'goal d':>8} {'min prog':>8} {'mean prog':>9} {'paths':>5}  best vertex: children's goal distances")
     for l in lines:
         if l["event"] == "section":
             print(f"  section search of node {l['node']} at {l['t']:.3f} s: reached={l['reached']} "
@@ -41,7 +41,8 @@ def main():
         paths = sum(ns[c]["paths"] for c in root_children) / max(1, len(root_children))
         print(f"{s['t']:7.2f} {100 * r['iteration_share']:8.1f} {r['acceptance']:8.3f} {r['vertices']:7d} "
               f"{100 * leaf_share:8.1f} {leaf_acc:8.3f} {s['root']['goal_distance']:8.3f} {min(prog):8.3f} "
-              f"{sum(prog) / len(prog):9.3f} {paths:5.1f}")
+              f"{sum(prog) / len(prog):9.3f} {paths:5.1f}  "
+              + " ".join(f"{d:.2f}" for d in s["root"].get("best_vertex_child_goal_distance", [])))
     end = [l for l in lines if l["event"] == "end"]
     if end:
         print(f"end at {end[-1]['t']:.3f} s: {end[-1]['status']}")

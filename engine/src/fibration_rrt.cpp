@@ -9,6 +9,7 @@
 #include "fibtree/scheduler/quantum_sizer.hpp"
 #include "node_planner.hpp"
 #include "restriction.hpp"
+#include "root_restarts.hpp"
 #include "search_trace.hpp"
 #include "section_search.hpp"
 
@@ -150,6 +151,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   const int n = tree.size();
   std::vector<std::unique_ptr<NodePlanner>> planners(n);
   const std::shared_ptr<MemoryBudget> budget = makeBudget(settings);
+  NodeSetup root_setup;
   int max_state = 0;
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
@@ -185,8 +187,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     }
     setup.shortcut_seed = spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x5c);
     if (!children.empty()) setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+    if (i == 0) root_setup = setup;
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }
+  // Restarts of a stalled root (not in the paper's mode; not in deterministic rounds, whose merge
+  // holds the one root); a root-only tree has nothing below to keep, and restarting it would only
+  // throw its work away.
+  const bool restartable = !settings.paper_defaults && !settings.deterministic && n > 1;
+  RootRestarts restarts(*planners[0], root_setup, restartable ? settings.restart_unit_iterations : 0);
 
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
@@ -215,12 +223,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     }
   }
   const auto t0 = Clock::now();
-  auto planner_of = [&](int id) -> NodePlanner& { return *planners[id]; };
-  auto noteSolved = [&](int id) {
-    if (!planners[id]->solved() || !sched.markSolved(id)) return;
+  auto planner_of = [&](int id) -> NodePlanner& { return id == 0 ? restarts.current() : *planners[id]; };
+  // `by`: the planner a quantum ran on (a retired root may still solve in its last quantum).
+  auto noteSolvedBy = [&](int id, const NodePlanner& by) {
+    if (!by.solved() || !sched.markSolved(id)) return;
     first_solution_s[id].store(std::chrono::duration<double>(Clock::now() - t0).count());
     if (id == 0) stop.requestStop(scheduler::StopReason::Solved);
   };
+  auto noteSolved = [&](int id) { noteSolvedBy(id, planner_of(id)); };
   // Nodes solved by their start (start already in the goal region) count from the beginning.
   for (int i = 0; i < n; ++i)
     if (planners[i]->solved() && tree.isLeaf(i)) noteSolved(i);
@@ -239,10 +249,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   if (settings.deterministic) {
     runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved, trace.get());
   } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
-    NodePlanner& planner = *planners[id];
     WorkerState& w = workers[static_cast<std::size_t>(worker)];
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
     sectionSearch(id, rng, w.ctx);
+    NodePlanner& planner = planner_of(id);
     if (id != 0 || !planner.solved()) {
       const WorkerState::Counters before = w.counters();
       const auto started_at = Clock::now();
@@ -254,20 +264,31 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       sizer.record(id, done);
       sched.setQuantumIterations(id, sizer.iterations(id));
     }
-    sched.setVertexCount(id, planner.vertices());
-    noteSolved(id);
+    noteSolvedBy(id, planner);
+    if (id == 0) {
+      if (const NodePlanner* fresh = restarts.afterQuantum(planner)) {
+        started[0].store(false);  // the new root runs its own section search first
+        if (trace) trace->rootRestarted(*fresh, restarts.restarts(), planner.iterations(), planner.vertices());
+      }
+    }
+    sched.setVertexCount(id, planner_of(id).vertices());
     if (trace) trace->quantumDone(id);
   }, arenaChoice(settings));
 
   for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
   for (int i = 0; i < n; ++i) {
-    result.iterations += planners[i]->iterations();
-    result.vertices += planners[i]->vertices();
-    result.tree_bytes += planners[i]->treeBytes();
-    result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
-                            planners[i]->iterations(), first_solution_s[i].load()});
+    std::uint64_t iterations = 0, vertices = 0;
+    for (const NodePlanner* p : i == 0 ? restarts.all() : std::vector<NodePlanner*>{planners[i].get()}) {
+      iterations += p->iterations();
+      vertices += p->vertices();
+      result.tree_bytes += p->treeBytes();
+    }
+    result.iterations += iterations;
+    result.vertices += vertices;
+    result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), vertices, iterations, first_solution_s[i].load()});
   }
-  const NodePlanner& root = *planners[0];
+  result.root_restarts = restarts.restarts();
+  const NodePlanner& root = restarts.best();
   if (trace) trace->finish(root.solved() ? "solved" : "unsolved");
   if (root.solved()) {
     result.status = Status::Exact;

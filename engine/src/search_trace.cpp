@@ -8,7 +8,7 @@ namespace fibtree::engine::detail {
 
 SearchTrace::SearchTrace(const std::string& path, double interval_s, const FibrationTree& tree,
                          const std::vector<std::unique_ptr<NodePlanner>>& planners)
-    : tree_(tree), planners_(planners), t0_(std::chrono::steady_clock::now()), interval_s_(interval_s) {
+    : tree_(tree), planners_(planners), root_(planners[0].get()), t0_(std::chrono::steady_clock::now()), interval_s_(interval_s) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error("trace: cannot open " + path + " for writing");
   const std::size_t n = planners.size();
@@ -46,7 +46,22 @@ void SearchTrace::quantumDone(int node) {
 void SearchTrace::sectionSearch(int node, bool reached, std::size_t vertices_before, double seconds) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::fprintf(file_, "{\"event\":\"section\",\"t\":%.4f,\"node\":%d,\"reached\":%s,\"added\":%zu,\"seconds\":%.4f}\n",
-               now(), node, reached ? "true" : "false", planners_[node]->vertices() - vertices_before, seconds);
+               now(), node, reached ? "true" : "false", (node == 0 ? *root_ : *planners_[node]).vertices() - vertices_before, seconds);
+}
+
+void SearchTrace::rootRestarted(const NodePlanner& fresh, int restart, std::uint64_t iterations, std::size_t vertices) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::fprintf(file_, "{\"event\":\"restart\",\"t\":%.4f,\"restart\":%d,\"iterations\":%llu,\"vertices\":%zu}\n", now(),
+               restart, static_cast<unsigned long long>(iterations), vertices);
+  // Interval counters continue from the fresh root; the frontier is the fresh root's.
+  last_iterations_[0] = 0;
+  last_vertices_[0] = 0;
+  root_ = &fresh;
+  root_scanned_ = 0;
+  root_best_goal_ = 1e300;
+  root_best_vertex_ = 0;
+  std::fill(child_best_goal_.begin(), child_best_goal_.end(), 1e300);
+  std::fill(child_best_progress_.begin(), child_best_progress_.end(), 0.0);
 }
 
 void SearchTrace::event(const std::string& kind, const std::string& json_fields) {
@@ -66,18 +81,23 @@ void SearchTrace::finish(const std::string& status) {
 void SearchTrace::sampleLocked(double t) {
   const std::size_t n = planners_.size();
   std::uint64_t quanta_total = 0, iterations_total = 0;
+  auto planner = [&](std::size_t i) -> const NodePlanner& { return i == 0 ? *root_ : *planners_[i]; };
   for (std::size_t i = 0; i < n; ++i) {
     quanta_total += quanta_[i] - last_quanta_[i];
-    iterations_total += planners_[i]->iterations() - last_iterations_[i];
+    iterations_total += planner(i).iterations() - last_iterations_[i];
   }
   // Root frontier over the vertices added since the last sample.
-  const NodePlanner& root = *planners_[0];
+  const NodePlanner& root = *root_;
   const FibrationNode& root_node = tree_.node(0);
   const std::size_t size = root.vertices();
   std::vector<double> child_state;
   for (; root_scanned_ < size; ++root_scanned_) {
     const double* q = root.store().state(static_cast<VertexId>(root_scanned_));
-    root_best_goal_ = std::min(root_best_goal_, root.setup().goal->distance(q));
+    const double goal_distance = root.setup().goal->distance(q);
+    if (goal_distance < root_best_goal_) {
+      root_best_goal_ = goal_distance;
+      root_best_vertex_ = root_scanned_;
+    }
     for (std::size_t k = 0; k < root_node.children.size(); ++k) {
       const int c = root_node.children[k];
       const NodePlanner& child = *planners_[static_cast<std::size_t>(c)];
@@ -101,7 +121,7 @@ void SearchTrace::sampleLocked(double t) {
   }
   std::fprintf(file_, "{\"event\":\"sample\",\"t\":%.4f,\"nodes\":[", t);
   for (std::size_t i = 0; i < n; ++i) {
-    const NodePlanner& p = *planners_[i];
+    const NodePlanner& p = planner(i);
     const std::uint64_t dq = quanta_[i] - last_quanta_[i];
     const std::uint64_t di = p.iterations() - last_iterations_[i];
     const std::uint64_t dv = p.vertices() - last_vertices_[i];
@@ -120,6 +140,18 @@ void SearchTrace::sampleLocked(double t) {
   std::fprintf(file_, "],\"root\":{\"goal_distance\":%.5g,\"child_goal_distance\":[", root_best_goal_);
   for (std::size_t k = 0; k < child_best_goal_.size(); ++k)
     std::fprintf(file_, "%s%.4g", k ? "," : "", child_best_goal_[k]);
+  // The root vertex nearest its goal, per child: how far that child's part is from its goal.
+  std::fprintf(file_, "],\"best_vertex_child_goal_distance\":[");
+  if (size > 0) {
+    const double* q = root.store().state(static_cast<VertexId>(std::min(root_best_vertex_, size - 1)));
+    for (std::size_t k = 0; k < root_node.children.size(); ++k) {
+      const int c = root_node.children[k];
+      const NodePlanner& child = *planners_[static_cast<std::size_t>(c)];
+      child_state.resize(static_cast<std::size_t>(child.space().storageSize()));
+      tree_.project(c, q, child_state.data());
+      std::fprintf(file_, "%s%.4g", k ? "," : "", child.setup().goal->distance(child_state.data()));
+    }
+  }
   std::fprintf(file_, "],\"child_path_progress\":[");
   for (std::size_t k = 0; k < child_best_progress_.size(); ++k)
     std::fprintf(file_, "%s%.3f", k ? "," : "", child_best_progress_[k]);

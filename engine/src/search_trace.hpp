@@ -35,6 +35,8 @@ class SearchTrace {
   /// After a quantum of `node`; writes a sample when the interval has passed.
   void quantumDone(int node);
   void sectionSearch(int node, bool reached, std::size_t vertices_before, double seconds);
+  /// The root was replaced by `fresh` (restart number `restart`) after `iterations`, `vertices`.
+  void rootRestarted(const NodePlanner& fresh, int restart, std::uint64_t iterations, std::size_t vertices);
   /// A free-form event (e.g. a restart), with the time and a JSON object body.
   void event(const std::string& kind, const std::string& json_fields);
   /// The last sample and a closing line.
@@ -52,8 +54,10 @@ class SearchTrace {
   double interval_s_, next_sample_s_ = 0.0;
   std::vector<std::uint64_t> quanta_, last_quanta_, last_iterations_, last_vertices_;
   // Root frontier, updated incrementally over the vertices added since the last sample.
+  const NodePlanner* root_;
   std::size_t root_scanned_ = 0;
   double root_best_goal_ = 1e300;
+  std::size_t root_best_vertex_ = 0;
   std::vector<double> child_best_goal_, child_best_progress_;
 };
 

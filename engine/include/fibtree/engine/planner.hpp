@@ -92,6 +92,8 @@ struct PlannerSettings {
   bool alternative_paths = true;
   /// Parallel fibrations: the share of iterations that move one child's coordinates only.
   double block_moves = 0.5;
+  /// Restart a stalled root after unit x luby(k) iterations of its k-th attempt (0: never).
+  std::uint64_t restart_unit_iterations = 2000;
   /// Nodes below the root shortcut their solution paths before the node above uses them.
   bool shortcut_child_paths = true;
   /// Shorten the returned path (engine/shortcut.hpp) within `simplify_time_s` of the time limit.
@@ -130,6 +132,7 @@ struct Result {
   double raw_path_length = 0.0;  ///< the planner's path, before shortcutting
   double path_length = 0.0;      ///< the returned path
   double simplify_time_s = 0.0;
+  int root_restarts = 0;  ///< Fibration-RRT: how often a stalled root was restarted
   std::vector<std::vector<double>> raw_path;  ///< the planner's path when it was shortened, else empty
 
   bool solved() const { return status == Status::Exact; }
