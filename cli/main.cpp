@@ -65,7 +65,7 @@ struct SolveOptions {
   std::string trace;
   bool paper_defaults = false;
   bool no_simplify = false;
-  double simplify_time_s = 1.0;
+  std::optional<double> simplify_time_s;
   // Each tail remedy alone (for measuring them one by one).
   bool no_alternative_paths = false, no_child_shortcuts = false;
   std::optional<double> block_moves;
@@ -315,17 +315,17 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--paper-defaults", solve.paper_defaults,
                       "The paper's search exactly (no tail remedies, no shortcutting)");
   solve_cmd->add_flag("--no-simplify", solve.no_simplify, "Return the planner's path as it is (no shortcutting)");
-  solve_cmd->add_option("--simplify-time", solve.simplify_time_s, "Time budget for shortcutting the path, seconds (default 1)")
+  solve_cmd->add_option("--simplify-time", solve.simplify_time_s, "Time budget for shortcutting the path, seconds (default: 10 % of the search, 0.05-1 s)")
       ->check(numberAtLeast(0, true));
   solve_cmd->add_flag("--no-alternative-paths", solve.no_alternative_paths,
                       "Solved nodes publish only their first path (tail remedy off)");
   solve_cmd->add_flag("--no-child-shortcuts", solve.no_child_shortcuts,
                       "Nodes below the root publish their paths unshortened (tail remedy off)");
   solve_cmd->add_option("--block-moves", solve.block_moves,
-                        "Share of a parallel fibration's iterations that move one child only (default 0.5; 0: off)")
+                        "Share of a parallel fibration's iterations that move one child only (default 0: off)")
       ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--restart-unit", solve.restart_unit,
-                        "Root restarts after unit x luby(k) iterations (default 2000; 0: never)");
+                        "Restart a stalled root after unit x luby(k) iterations (default 0: never)");
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
   bool tree_dot = false;

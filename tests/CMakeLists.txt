@@ -41,3 +41,6 @@ if(TARGET fibtree_soak)
 endif()
 fibtree_test(fuzz_regressions_test fuzz_regressions_test.cpp)
 target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
+# Issue 13: the paper's mode, the tail remedies, the search trace, path shortcutting.
+fibtree_test(tails_test tails_test.cpp)
+target_include_directories(tails_test PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)

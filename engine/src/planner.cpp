@@ -126,6 +126,9 @@ void checkSettings(const PlannerSettings& s) {
   require(s.side_step_branching >= 0 && s.side_step_depth >= 0 && s.side_step_fiber_tries >= 0,
           "side_step_branching, side_step_depth and side_step_fiber_tries must be >= 0");
   require(s.max_permutations >= 1, "max_permutations must be >= 1");
+  require(inUnit(s.block_moves), "block_moves must be in [0, 1]");
+  require(!s.simplify_time_s || nonNegative(*s.simplify_time_s), "simplify_time_s must be a finite number >= 0");
+  require(s.trace_interval_s > 0.0 && std::isfinite(s.trace_interval_s), "trace_interval_s must be a finite number > 0");
   require(s.planner != PlannerKind::OmplPrrt || !s.max_memory_mb,
           "max_memory_mb is not supported by ompl-prrt (its tree size is not observable while it runs)");
 }
@@ -272,7 +275,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, scheduler:
       finishUnsolved(node, problem, stop.reason(), result);
     }
   }
-  detail::shortenSolvedPath(settings, *motion, deadline, external_stop, result);
+  detail::shortenSolvedPath(settings, *motion, t0, deadline, external_stop, result);
   result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

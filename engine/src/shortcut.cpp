@@ -178,18 +178,20 @@ ShortcutResult shortcutPath(const collision::MotionValidator& motion, std::vecto
 namespace fibtree::engine::detail {
 
 void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionValidator& motion,
-                       std::chrono::steady_clock::time_point deadline, const scheduler::StopToken* caller,
-                       Result& result) {
+                       std::chrono::steady_clock::time_point started, std::chrono::steady_clock::time_point deadline,
+                       const scheduler::StopToken* caller, Result& result) {
   result.raw_path_length = result.path_length = pathLength(motion.checker().space(), result.path);
-  if (!result.solved() || settings.paper_defaults || !settings.simplify || settings.simplify_time_s <= 0.0) return;
+  const double search_s = std::chrono::duration<double>(Clock::now() - started).count();
+  const double budget_s = settings.simplify_time_s.value_or(std::clamp(0.1 * search_s, 0.05, 1.0));
+  if (!result.solved() || settings.paper_defaults || !settings.simplify || budget_s <= 0.0) return;
   // A token of its own: the solve's token has tripped (Solved); the caller's deadline still holds.
   scheduler::StopToken stop;
   Clock::time_point end = std::min(deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                                std::chrono::duration<double>(settings.simplify_time_s)));
+                                                                std::chrono::duration<double>(budget_s)));
   if (caller) end = std::min(end, caller->deadline());
   stop.setDeadline(end);
   ShortcutSettings shortcut;
-  shortcut.time_limit_s = settings.simplify_time_s;
+  shortcut.time_limit_s = budget_s;
   shortcut.seed = settings.seed;
   ShortcutResult shortened = shortcutPath(motion, result.path, shortcut, &stop);
   result.simplify_time_s = shortened.seconds;

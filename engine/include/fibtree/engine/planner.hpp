@@ -90,15 +90,18 @@ struct PlannerSettings {
   bool paper_defaults = false;
   /// Solved nodes below the root publish alternative solution paths as they keep growing.
   bool alternative_paths = true;
-  /// Parallel fibrations: the share of iterations that move one child's coordinates only.
-  double block_moves = 0.5;
-  /// Restart a stalled root after unit x luby(k) iterations of its k-th attempt (0: never).
-  std::uint64_t restart_unit_iterations = 2000;
+  /// Parallel fibrations: the share of iterations that move one child's coordinates only
+  /// (measured slower on multi-disks, no gain on cube-robots: off by default).
+  double block_moves = 0.0;
+  /// Restart a stalled root after unit x luby(k) iterations of its k-th attempt (0: never; off
+  /// by default: no measured gain, and a unit of 2000 slowed multi-disks down).
+  std::uint64_t restart_unit_iterations = 0;
   /// Nodes below the root shortcut their solution paths before the node above uses them.
   bool shortcut_child_paths = true;
-  /// Shorten the returned path (engine/shortcut.hpp) within `simplify_time_s` of the time limit.
+  /// Shorten the returned path (engine/shortcut.hpp) within the time limit: for at most
+  /// `simplify_time_s`, or unset: 10 % of the search's time, at least 0.05 s and at most 1 s.
   bool simplify = true;
-  double simplify_time_s = 1.0;
+  std::optional<double> simplify_time_s;
   /// Write a JSON-lines trace of the Fibration-RRT search here (empty: none), every interval.
   std::string trace_path;
   double trace_interval_s = 0.05;

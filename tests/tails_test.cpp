@@ -1,0 +1,207 @@
+// Issue 13: the paper's mode stays the landed search, the tail remedies' claim on the case that
+// stalled, the search trace, and path shortcutting (never invalid, never longer, off on request).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "fibtree/engine/shortcut.hpp"
+#include "fibtree/scenarios/loader.hpp"
+#include "root_restarts.hpp"
+#include "test_seed.hpp"
+
+namespace {
+
+using namespace fibtree;
+
+engine::Problem scenario(const std::string& name) {
+  return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
+}
+
+engine::PlannerSettings oneThread(std::uint64_t seed) {
+  engine::PlannerSettings s;
+  s.planner = engine::PlannerKind::FibrationRrt;
+  s.threads = 1;
+  s.seed = seed;
+  s.time_limit_s = 60;
+  return s;
+}
+
+// What the landed search (commit 2247560) returned at one thread: `fibtree solve SCENARIO
+// --threads 1 --seed S`, before any of issue 13's changes. The paper's mode must reproduce it bit
+// for bit: iterations, every tree's size, and the path.
+struct Landed {
+  const char* scenario;
+  std::uint64_t seed;
+  std::uint64_t iterations, vertices;
+  std::vector<std::uint64_t> node_vertices;
+  std::size_t path_states;
+  double path_length;
+};
+
+const Landed kLanded[] = {
+    {"multi-disks-decomposition", 1, 9506, 4447, {110, 532, 521, 534, 594, 541, 662, 536, 417}, 10, 35.4882476798684},
+    {"multi-disks-decomposition", 2, 14899, 6548, {268, 722, 734, 828, 689, 837, 905, 711, 854}, 14, 48.54702544768907},
+    {"cube-robots-prioritization", 1, 796, 738, {32, 36, 41, 53, 175, 138, 127, 136}, 19, 156.23259023479895},
+    {"cube-robots-prioritization", 2, 723, 646, {28, 44, 38, 82, 109, 124, 125, 96}, 20, 171.04238196696213},
+    {"disks-in-crossing", 1, 445, 69, {69}, 27, 25.478917730638734},
+};
+
+TEST(PaperDefaults, OneThreadIsTheLandedSearchBitForBit) {
+  for (const Landed& want : kLanded) {
+    SCOPED_TRACE(std::string(want.scenario) + " seed " + std::to_string(want.seed));
+    const engine::Problem problem = scenario(want.scenario);
+    engine::PlannerSettings s = oneThread(want.seed);
+    s.paper_defaults = true;
+    const engine::Result r = engine::solve(problem, s);
+    ASSERT_TRUE(r.solved()) << r.message;
+    EXPECT_EQ(r.iterations, want.iterations);
+    EXPECT_EQ(r.vertices, want.vertices);
+    ASSERT_EQ(r.nodes.size(), want.node_vertices.size());
+    for (std::size_t i = 0; i < r.nodes.size(); ++i) EXPECT_EQ(r.nodes[i].vertices, want.node_vertices[i]) << "node " << i;
+    EXPECT_EQ(r.path.size(), want.path_states);
+    EXPECT_EQ(r.path_length, want.path_length);
+    EXPECT_TRUE(r.raw_path.empty()) << "the paper's mode does not shortcut";
+    EXPECT_EQ(r.root_restarts, 0);
+  }
+}
+
+// The diagnosis (docs/DESIGN.md, "Search tails"): on airship-coordination's decomposition tree,
+// seed 1, the root's section search fails on leaf paths that wander through the other airships'
+// starts and goals, and restriction sampling around those paths then never gets the fleet to its
+// goal; shortcut leaf paths (and the goal test of kept partial segments) let the section search
+// through. A vertex budget (not the clock) makes it the same on every machine.
+TEST(TailRemedies, SolveTheStalledAirshipSeedWithinABudgetThePapersModeCannot) {
+  const engine::Problem problem = scenario("airship-coordination-decomposition");
+  engine::PlannerSettings s = oneThread(1);
+  s.max_vertices = 1000;  // per tree
+  s.simplify = false;
+  s.paper_defaults = true;
+  const engine::Result paper = engine::solve(problem, s);
+  EXPECT_FALSE(paper.solved()) << "the paper's mode solved it in " << paper.vertices << " vertices";
+  EXPECT_EQ(paper.status, engine::Status::VertexLimit);
+  s.paper_defaults = false;
+  const engine::Result remedied = engine::solve(problem, s);
+  ASSERT_TRUE(remedied.solved()) << engine::toString(remedied.status);
+  EXPECT_TRUE(engine::checkPath(problem, remedied.path).valid);
+  EXPECT_LT(remedied.nodes[0].vertices, 1000u);
+}
+
+TEST(RootRestarts, LubySequence) {
+  const std::uint64_t want[] = {1, 1, 2, 1, 1, 2, 4, 1, 1, 2, 1, 1, 2, 4, 8, 1};
+  for (std::uint64_t i = 1; i <= 16; ++i) EXPECT_EQ(engine::detail::luby(i), want[i - 1]) << "i = " << i;
+}
+
+TEST(SearchTrace, WritesNodesSamplesSectionsAndEndWithoutChangingTheSearch) {
+  const engine::Problem problem = scenario("multi-disks-decomposition");
+  const std::string file = (std::filesystem::temp_directory_path() / "fibtree-trace-test.jsonl").string();
+  engine::PlannerSettings s = oneThread(1);
+  s.simplify = false;  // its budget is wall time; the search alone is a function of the seed
+  const engine::Result plain = engine::solve(problem, s);
+  s.trace_path = file;
+  s.trace_interval_s = 0.001;
+  const engine::Result traced = engine::solve(problem, s);
+  ASSERT_TRUE(plain.solved());
+  ASSERT_TRUE(traced.solved());
+  EXPECT_EQ(traced.iterations, plain.iterations);
+  EXPECT_EQ(traced.path, plain.path);
+  std::ifstream in(file);
+  std::string line;
+  int nodes = 0, samples = 0, sections = 0, ends = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    const std::string kind = j.at("event");
+    if (kind == "nodes") {
+      ++nodes;
+      EXPECT_EQ(j.at("nodes").size(), problem.robots.size() + 1);
+    } else if (kind == "sample") {
+      ++samples;
+      ASSERT_EQ(j.at("nodes").size(), problem.robots.size() + 1);
+      for (const auto& n : j.at("nodes")) {
+        EXPECT_GE(n.at("acceptance").get<double>(), 0.0);
+        EXPECT_LE(n.at("quanta_share").get<double>(), 1.0);
+      }
+      EXPECT_EQ(j.at("root").at("child_path_progress").size(), problem.robots.size());
+    } else if (kind == "section") {
+      ++sections;
+    } else if (kind == "end") {
+      ++ends;
+      EXPECT_EQ(j.at("status"), "solved");
+    }
+  }
+  EXPECT_EQ(nodes, 1);
+  EXPECT_GE(samples, 2);
+  EXPECT_GE(sections, 1);
+  EXPECT_EQ(ends, 1);
+  std::filesystem::remove(file);
+
+  s.trace_path = "/nonexistent-folder/trace.jsonl";
+  const engine::Result bad = engine::solve(problem, s);
+  EXPECT_EQ(bad.status, engine::Status::InvalidInput);
+  EXPECT_NE(bad.message.find("/nonexistent-folder/trace.jsonl"), std::string::npos) << bad.message;
+}
+
+// 1000 raw planner paths (RRT, robots crossing each other), each shortcut with its own seed and
+// re-checked from scratch at 10x the planners' resolution: never invalid, never longer, same ends.
+TEST(Shortcut, ThousandSeededPathsStayValidAtTenTimesFinerAndNeverGetLonger) {
+  const std::uint64_t seed = fibtree::testing::testSeed(13);
+  const engine::Problem problem = scenario("disks-in-crossing");
+  double before = 0.0, after = 0.0;
+  int shortened = 0;
+  for (int k = 0; k < 1000; ++k) {
+    engine::PlannerSettings s;
+    s.planner = engine::PlannerKind::Rrt;
+    s.seed = seed + static_cast<std::uint64_t>(k);
+    s.simplify = false;
+    const engine::Result raw = engine::solve(problem, s);
+    ASSERT_TRUE(raw.solved()) << "seed " << s.seed;
+    // The planners' own validator: grown robots (the safety margin) at the planners' resolution.
+    std::vector<collision::RobotPlacement> placements;
+    for (const auto& r : problem.robots) placements.push_back({r.model, r.state_offset});
+    auto grown = std::make_shared<collision::ValidityChecker>(
+        problem.space, problem.world,
+        collision::inflateForResolution(problem.space, placements, s.motion_resolution_fraction, 1.0));
+    const collision::MotionValidator motion(grown, s.motion_resolution_fraction);
+    engine::ShortcutSettings shortcut;
+    shortcut.seed = s.seed;
+    shortcut.time_limit_s = 1e9;
+    shortcut.max_attempts = 300;
+    const engine::ShortcutResult r = engine::shortcutPath(motion, raw.path, shortcut);
+    const engine::PathCheck check = engine::checkPath(problem, r.path, 0.0001);
+    ASSERT_TRUE(check.valid) << "seed " << s.seed << ": " << check.reason;
+    ASSERT_LE(r.length_after, r.length_before + 1e-12) << "seed " << s.seed;
+    ASSERT_EQ(r.path.front(), raw.path.front());
+    ASSERT_EQ(r.path.back(), raw.path.back());
+    before += r.length_before;
+    after += r.length_after;
+    shortened += r.length_after < r.length_before;
+  }
+  std::printf("shortcut: 1000 paths, %d shortened, total length %.1f -> %.1f\n", shortened, before, after);
+  EXPECT_GT(shortened, 900);  // RRT paths wander: nearly all get shorter
+}
+
+TEST(Shortcut, SolveShortensByDefaultAndNoSimplifyReturnsTheRawPath) {
+  const engine::Problem problem = scenario("multi-disks-decomposition");
+  engine::PlannerSettings s = oneThread(1);
+  const engine::Result simplified = engine::solve(problem, s);
+  s.simplify = false;
+  const engine::Result raw = engine::solve(problem, s);
+  ASSERT_TRUE(simplified.solved());
+  ASSERT_TRUE(raw.solved());
+  // The same search: the shortened result keeps the planner's path, which is the raw result's.
+  EXPECT_EQ(simplified.raw_path, raw.path);
+  EXPECT_TRUE(raw.raw_path.empty());
+  EXPECT_EQ(raw.raw_path_length, raw.path_length);
+  EXPECT_EQ(raw.simplify_time_s, 0.0);
+  EXPECT_LT(simplified.path_length, simplified.raw_path_length);
+  EXPECT_EQ(simplified.raw_path_length, raw.path_length);
+  EXPECT_GT(simplified.simplify_time_s, 0.0);
+  EXPECT_TRUE(engine::checkPath(problem, simplified.path).valid);
+}
+
+}  // namespace
