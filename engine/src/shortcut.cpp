@@ -184,12 +184,10 @@ void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionV
   const double search_s = std::chrono::duration<double>(Clock::now() - started).count();
   const double budget_s = settings.simplify_time_s.value_or(std::clamp(0.1 * search_s, 0.05, 1.0));
   if (!result.solved() || settings.paper_defaults || !settings.simplify || budget_s <= 0.0) return;
-  // A token of its own: the solve's token has tripped (Solved); the caller's deadline still holds.
-  scheduler::StopToken stop;
-  Clock::time_point end = std::min(deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                                std::chrono::duration<double>(budget_s)));
-  if (caller) end = std::min(end, caller->deadline());
-  stop.setDeadline(end);
+  // A token of its own (the solve's has tripped: Solved) that follows the caller's (cancel, deadline).
+  scheduler::StopToken stop(caller);
+  stop.setDeadline(std::min(deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(budget_s))));
   ShortcutSettings shortcut;
   shortcut.time_limit_s = budget_s;
   shortcut.seed = settings.seed;
