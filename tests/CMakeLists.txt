@@ -45,3 +45,5 @@ target_include_directories(fuzz_regressions_test PRIVATE ${CMAKE_SOURCE_DIR}/fuz
 # Issue 13: the paper's mode, the tail remedies, the search trace, path shortcutting.
 fibtree_test(tails_test tails_test.cpp)
 target_include_directories(tails_test PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+target_compile_definitions(tails_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
+add_dependencies(tails_test fibtree)

@@ -83,7 +83,7 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
     if (!line.empty()) {
       ++rows;
       EXPECT_EQ(line.rfind("disks-in-crossing,", 0), 0u) << line;
-      EXPECT_EQ(count(line, ","), 12u) << line;
+      EXPECT_EQ(count(line, ","), 14u) << line;
     }
   EXPECT_EQ(rows, 6);
 

@@ -44,7 +44,8 @@ TEST_P(SolvesOverheadScenario, WithAValidPath) {
   EXPECT_TRUE(check.valid) << check.reason;
   EXPECT_GT(result.iterations, 0u);
   EXPECT_GT(result.collision_checks, 0u);
-  EXPECT_GE(result.vertices, result.path.size());
+  // The planner's path runs through tree vertices (shortcutting may add states of its own).
+  EXPECT_GE(result.vertices, (result.raw_path.empty() ? result.path : result.raw_path).size());
 }
 
 std::vector<Case> cases() {

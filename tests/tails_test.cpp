@@ -12,6 +12,7 @@
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/engine/shortcut.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "cli_run.hpp"
 #include "root_restarts.hpp"
 #include "test_seed.hpp"
 
@@ -202,6 +203,28 @@ TEST(Shortcut, SolveShortensByDefaultAndNoSimplifyReturnsTheRawPath) {
   EXPECT_EQ(simplified.raw_path_length, raw.path_length);
   EXPECT_GT(simplified.simplify_time_s, 0.0);
   EXPECT_TRUE(engine::checkPath(problem, simplified.path).valid);
+}
+
+// The CLI: --no-simplify writes the planner's path (on a root-only tree the default search is the
+// paper's, so --paper-defaults gives the same raw path), and the default run reports both lengths.
+TEST(Shortcut, CliNoSimplifyWritesTheRawPathAndTheDefaultReportsBothLengths) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string raw = (dir / "fibtree-tails-raw.json").string(), paper = (dir / "fibtree-tails-paper.json").string(),
+                    shortened = (dir / "fibtree-tails-short.json").string();
+  const std::string common = "solve disks-in-crossing --seed 1 --threads 1 --quiet --output ";
+  ASSERT_EQ(fibtree::testing::runCli(common + raw + " --no-simplify").exit_code, 0);
+  ASSERT_EQ(fibtree::testing::runCli(common + paper + " --paper-defaults").exit_code, 0);
+  ASSERT_EQ(fibtree::testing::runCli(common + shortened).exit_code, 0);
+  auto load = [](const std::string& f) { return nlohmann::json::parse(std::ifstream(f)); };
+  const auto a = load(raw), b = load(paper), c = load(shortened);
+  EXPECT_EQ(a.at("path"), b.at("path"));
+  EXPECT_EQ(a.at("raw_path_length"), a.at("path_length"));
+  EXPECT_EQ(a.at("simplify_time_s"), 0.0);
+  EXPECT_EQ(c.at("raw_path_length"), a.at("path_length"));
+  EXPECT_LT(c.at("path_length").get<double>(), c.at("raw_path_length").get<double>());
+  EXPECT_EQ(fibtree::testing::runCli("check disks-in-crossing " + shortened).exit_code, 0);
+  EXPECT_EQ(fibtree::testing::runCli(common + raw + " --trace /nonexistent-folder/t.jsonl").exit_code, 2);
+  for (const auto& f : {raw, paper, shortened}) std::filesystem::remove(f);
 }
 
 }  // namespace

@@ -182,7 +182,11 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     setup.budget = budget;
     setup.stop_when_solved = i == 0;
     setup.publish_alternatives = i != 0 && !settings.paper_defaults && settings.alternative_paths;
-    setup.shortcut_published = i != 0 && !settings.paper_defaults && settings.shortcut_child_paths;
+    // Only below a parallel fibration, where the paths must be coordinated: below a sequential
+    // one a shortcut path hugs the obstacles the robots above must pass (forest-prioritization
+    // seed 1 then went unsolved in 240 s).
+    setup.shortcut_published = i != 0 && !settings.paper_defaults && settings.shortcut_child_paths &&
+                               tree.node(node.parent).children.size() > 1;
     setup.goal_check_partial = !settings.paper_defaults;
     if (!settings.paper_defaults && settings.block_moves > 0.0 && node.children.size() > 1) {
       for (int c : node.children) setup.move_blocks.push_back(tree.childAxesInParent(c));

@@ -178,11 +178,11 @@ ShortcutResult shortcutPath(const collision::MotionValidator& motion, std::vecto
 namespace fibtree::engine::detail {
 
 void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionValidator& motion,
-                       std::chrono::steady_clock::time_point started, std::chrono::steady_clock::time_point deadline,
+                       std::chrono::steady_clock::time_point /*started*/, std::chrono::steady_clock::time_point deadline,
                        const scheduler::StopToken* caller, Result& result) {
   result.raw_path_length = result.path_length = pathLength(motion.checker().space(), result.path);
-  const double search_s = std::chrono::duration<double>(Clock::now() - started).count();
-  const double budget_s = settings.simplify_time_s.value_or(std::clamp(0.1 * search_s, 0.05, 1.0));
+  // Unset: bounded by attempts only (a seed keeps its result), within the solve's deadline.
+  const double budget_s = settings.simplify_time_s.value_or(1e9);
   if (!result.solved() || settings.paper_defaults || !settings.simplify || budget_s <= 0.0) return;
   // A token of its own (the solve's has tripped: Solved) that follows the caller's (cancel, deadline).
   scheduler::StopToken stop(caller);
@@ -190,6 +190,8 @@ void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionV
                                                          std::chrono::duration<double>(budget_s))));
   ShortcutSettings shortcut;
   shortcut.time_limit_s = budget_s;
+  shortcut.max_attempts = 1500;
+  shortcut.max_failures = 300;
   shortcut.seed = settings.seed;
   ShortcutResult shortened = shortcutPath(motion, result.path, shortcut, &stop);
   result.simplify_time_s = shortened.seconds;

@@ -94,7 +94,7 @@ struct PlannerSettings {
   /// The paper's search exactly as first landed (bit-identical at one thread): none of the tail
   /// remedies below, and no shortcutting.
   bool paper_defaults = false;
-  /// Nodes below the root shortcut their solution paths before the node above uses them.
+  /// Nodes below a parallel fibration shortcut their solution paths before the node above uses them.
   bool shortcut_child_paths = true;
   /// Solved nodes below the root publish alternative solution paths as they keep growing.
   bool alternative_paths = true;
@@ -104,8 +104,9 @@ struct PlannerSettings {
   /// Restart a stalled root after unit x luby(k) iterations of its k-th attempt (0: never; off
   /// by default: no measured gain, and a unit of 2000 slowed multi-disks down).
   std::uint64_t restart_unit_iterations = 0;
-  /// Shorten the returned path (engine/shortcut.hpp) within the time limit: for at most
-  /// `simplify_time_s`, or unset: 10 % of the search's time, at least 0.05 s and at most 1 s.
+  /// Shorten the returned path (engine/shortcut.hpp) within the time limit: at most 1500 attempts
+  /// (300 in a row without gain end it), and at most `simplify_time_s` if set (a wall-clock bound:
+  /// unset, the result stays a function of the seed).
   bool simplify = true;
   std::optional<double> simplify_time_s;
   /// Write a JSON-lines trace of the Fibration-RRT search here (empty: none), every interval.
