@@ -47,3 +47,9 @@ fibtree_test(tails_test tails_test.cpp)
 target_include_directories(tails_test PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
 target_compile_definitions(tails_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
 add_dependencies(tails_test fibtree)
+# fibtree view pages in headless Chromium (WebGL on SwiftShader); screenshots in build/view-test/.
+fibtree_test(view_browser_test view_browser_test.cpp)
+target_compile_definitions(view_browser_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>"
+                           FIBTREE_VIEW_TEST_DIR="${CMAKE_BINARY_DIR}/view-test"
+                           FIBTREE_THREE_JS="${FIBTREE_THREE_DIR}/three.min.js")
+add_dependencies(view_browser_test fibtree)

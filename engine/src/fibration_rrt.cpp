@@ -293,6 +293,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     result.iterations += iterations;
     result.vertices += vertices;
     result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), vertices, iterations, first_solution_s[i].load()});
+    if (settings.keep_search_tree_vertices > 0)
+      result.search_trees.push_back(keepSearchTree(planner_of(i).store(), i, settings.keep_search_tree_vertices));
   }
   result.root_restarts = restarts.restarts();
   const NodePlanner& root = restarts.best();

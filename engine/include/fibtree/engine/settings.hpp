@@ -112,6 +112,10 @@ struct PlannerSettings {
   /// Write a JSON-lines trace of the Fibration-RRT search here (empty: none), every interval.
   std::string trace_path;
   double trace_interval_s = 0.05;
+  // Search-tree export (fibtree view --tree), as OMPL's getPlannerData hands back the graph a
+  // run built: per tree node, up to this many of its search tree's vertices, spread evenly over
+  // insertion order, are copied into Result::search_trees when the solve ends. 0: none.
+  std::size_t keep_search_tree_vertices = 0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
@@ -129,6 +133,17 @@ struct NodeStats {
   std::uint64_t vertices = 0;
   std::uint64_t iterations = 0;
   double first_solution_s = -1.0;  ///< -1: not solved
+};
+
+/// One node's search tree as a solve left it (PlannerSettings::keep_search_tree_vertices).
+struct SearchTree {
+  int node = 0;                      ///< index in the fibration tree (0: the root)
+  int state_size = 0;                ///< doubles per state: the node space's storage layout
+  std::uint64_t total_vertices = 0;  ///< vertices the tree held; every stride-th of them is kept
+  std::uint64_t stride = 1;
+  std::vector<double> states;        ///< kept vertices, state_size doubles each, in insertion order
+  /// Per kept vertex: the kept vertex its edge runs to (its nearest kept ancestor), -1 at a root.
+  std::vector<std::int64_t> parents;
 };
 
 struct Result {
@@ -158,6 +173,7 @@ struct Result {
   double simplify_time_s = 0.0;
   int root_restarts = 0;  ///< Fibration-RRT: how often a stalled root was restarted
   std::vector<std::vector<double>> raw_path;  ///< the planner's path when it was shortened, else empty
+  std::vector<SearchTree> search_trees;  ///< see PlannerSettings::keep_search_tree_vertices
 
   bool solved() const { return status == Status::Exact; }
 };
