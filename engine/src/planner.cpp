@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "drrt.hpp"
 #include "fibration_rrt.hpp"
 #include "ompl_bridge.hpp"
 #include "rrt.hpp"
@@ -47,6 +48,8 @@ void checkSettings(const PlannerSettings& s) {
   require(inUnit(s.block_moves), "block_moves must be in [0, 1]");
   require(!s.simplify_time_s || nonNegative(*s.simplify_time_s), "simplify_time_s must be a finite number >= 0");
   require(s.trace_interval_s > 0.0 && std::isfinite(s.trace_interval_s), "trace_interval_s must be a finite number > 0");
+  require(s.drrt_roadmap_time_s > 0.0 && std::isfinite(s.drrt_roadmap_time_s),
+          "drrt_roadmap_time_s must be a finite number > 0");
   require(s.planner != PlannerKind::OmplPrrt || !s.max_memory_mb,
           "max_memory_mb is not supported by ompl-prrt (its tree size is not observable while it runs)");
 }
@@ -100,6 +103,31 @@ detail::ResolvedSettings resolve(const Problem& problem, const PlannerSettings& 
   return r;
 }
 
+// The chosen planner's search (no default: -Wswitch names a kind without a branch).
+void runPlanner(const Problem& problem, const PlannerSettings& settings, const detail::ResolvedSettings& resolved,
+                const std::shared_ptr<collision::MotionValidator>& motion, scheduler::StopToken& stop, Result& result) {
+  switch (settings.planner) {
+    case PlannerKind::OmplRrt:
+    case PlannerKind::OmplPrrt:
+    case PlannerKind::OmplEst:
+    case PlannerKind::OmplFmt:
+    case PlannerKind::OmplLbtrrt:
+    case PlannerKind::OmplQrrt:
+      detail::solveWithOmpl(problem, settings, resolved, motion, stop, result);
+      return;
+    case PlannerKind::Drrt:
+      detail::runDrrt(problem, settings, resolved, stop, result);
+      return;
+    case PlannerKind::FibrationRrt:
+      detail::runFibrationRrt(problem, buildTree(problem, settings.tree), settings, resolved, stop, result);
+      return;
+    case PlannerKind::Rrt:
+      detail::runRrt(problem, settings, resolved, motion, stop, result);
+      return;
+  }
+  throw std::logic_error("solve: planner kind " + std::to_string(static_cast<int>(settings.planner)) + " has no branch");
+}
+
 // Everything after validation. Throws TreeError for a tree that cannot be built; any other
 // exception is a bug.
 void plan(const Problem& problem, const PlannerSettings& settings, Clock::time_point started, scheduler::StopToken& stop,
@@ -116,20 +144,7 @@ void plan(const Problem& problem, const PlannerSettings& settings, Clock::time_p
   const auto checker = plannersChecker(problem, settings, exact, result);
   auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
   const detail::ResolvedSettings resolved = resolve(problem, settings, result);
-  switch (settings.planner) {
-    case PlannerKind::OmplRrt:
-    case PlannerKind::OmplPrrt:
-      detail::solveWithOmplRrt(problem, settings, resolved, motion, stop, result);
-      break;
-    case PlannerKind::FibrationRrt:
-      detail::runFibrationRrt(problem, buildTree(problem, settings.tree), settings, resolved, stop, result);
-      break;
-    case PlannerKind::Rrt:
-      detail::runRrt(problem, settings, resolved, motion, stop, result);
-      break;
-    default:
-      throw std::logic_error("solve: planner kind " + std::to_string(static_cast<int>(settings.planner)) + " has no branch");
-  }
+  runPlanner(problem, settings, resolved, motion, stop, result);
   // Shortcutting (issue 13) with the planners' own validator, within the solve's deadline.
   detail::shortenSolvedPath(settings, *motion, started, stop.deadline(), stop.parent(), result);
 }
@@ -145,6 +160,8 @@ Result solve(const Problem& problem, const PlannerSettings& settings, const sche
   try {
     checkSettings(settings);
     problem.validate();
+    if (problem.goal_map && (settings.planner == PlannerKind::OmplRrt || settings.planner == PlannerKind::OmplPrrt))
+      throw std::invalid_argument(std::string(toString(settings.planner)) + " does not take task goals (goal.type: task)");
   } catch (const std::exception& e) {
     result.status = Status::InvalidInput;
     result.message = e.what();

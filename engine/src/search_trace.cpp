@@ -8,7 +8,11 @@ namespace fibtree::engine::detail {
 
 SearchTrace::SearchTrace(const std::string& path, double interval_s, const FibrationTree& tree,
                          const std::vector<std::unique_ptr<NodePlanner>>& planners)
-    : tree_(tree), planners_(planners), root_(planners[0].get()), t0_(std::chrono::steady_clock::now()), interval_s_(interval_s) {
+    : tree_(tree),
+      planners_(planners),
+      t0_(std::chrono::steady_clock::now()),
+      interval_s_(interval_s),
+      root_(planners[0].get()) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error("trace: cannot open " + path + " for writing");
   const std::size_t n = planners.size();

@@ -7,11 +7,16 @@ namespace fibtree::engine {
 namespace {
 
 // One table per vocabulary: toString, parse and the name lists read the same rows.
-constexpr std::array<std::pair<PlannerKind, const char*>, 4> kPlanners{{
+constexpr std::array<std::pair<PlannerKind, const char*>, 9> kPlanners{{
     {PlannerKind::FibrationRrt, "fibration-rrt"},
     {PlannerKind::Rrt, "rrt"},
     {PlannerKind::OmplRrt, "ompl-rrt"},
     {PlannerKind::OmplPrrt, "ompl-prrt"},
+    {PlannerKind::OmplEst, "ompl-est"},
+    {PlannerKind::OmplFmt, "ompl-fmt"},
+    {PlannerKind::OmplLbtrrt, "ompl-lbtrrt"},
+    {PlannerKind::OmplQrrt, "ompl-qrrt"},
+    {PlannerKind::Drrt, "drrt"},
 }};
 constexpr std::array<std::pair<TreeChoice, const char*>, 4> kTrees{{
     {TreeChoice::Scenario, "scenario"},

@@ -18,6 +18,12 @@ enum class PlannerKind {
   Rrt,           ///< the bare RRT extend loop on the root space
   OmplRrt,       ///< OMPL's RRT on the same space, checker, metric and resolution
   OmplPrrt,      ///< OMPL's pRRT (its own std::threads, `threads` of them) on the same problem
+  // Baselines of the paper's benchmarks 2-4 (OMPL 1.5.2 through the same bridge as ompl-rrt).
+  OmplEst,       ///< OMPL's EST
+  OmplFmt,       ///< OMPL's FMT* in radius mode (its default k overflows from 32 dimensions)
+  OmplLbtrrt,    ///< OMPL's LBT-RRT, ended at its first solution
+  OmplQrrt,      ///< OMPL 1.5.2's QRRT (2020) over the prioritization chain's levels
+  Drrt,          ///< discrete RRT over per-robot PRM roadmaps (decomposition tree's leaves)
 };
 
 /// Which fibration tree Fibration-RRT plans over.
@@ -90,6 +96,9 @@ struct PlannerSettings {
   int side_step_fiber_tries = 10;      ///< fiber samples per side step
   int max_permutations = 10;           ///< parallel section search: robot orders tried
 
+  // dRRT (PlannerKind::Drrt): seconds of PRM roadmap construction per robot, inside the time limit.
+  double drrt_roadmap_time_s = 1.0;
+
   // Search tails, tracing and path shortcutting (issue 13; docs/DESIGN.md "Search tails").
   /// The paper's search exactly as first landed (bit-identical at one thread): none of the tail
   /// remedies below, and no shortcutting.
@@ -112,6 +121,7 @@ struct PlannerSettings {
   /// Write a JSON-lines trace of the Fibration-RRT search here (empty: none), every interval.
   std::string trace_path;
   double trace_interval_s = 0.05;
+
   // Search-tree export (fibtree view --tree), as OMPL's getPlannerData hands back the graph a
   // run built: per tree node, up to this many of its search tree's vertices, spread evenly over
   // insertion order, are copied into Result::search_trees when the solve ends. 0: none.
@@ -133,6 +143,10 @@ struct NodeStats {
   std::uint64_t vertices = 0;
   std::uint64_t iterations = 0;
   double first_solution_s = -1.0;  ///< -1: not solved
+  // Partial fibrations: restriction samples lifted through the node's partial edges (IK), and
+  // how many of those lifts failed (each a rejected sample).
+  std::uint64_t lift_attempts = 0;
+  std::uint64_t lift_failures = 0;
 };
 
 /// One node's search tree as a solve left it (PlannerSettings::keep_search_tree_vertices).
