@@ -69,9 +69,11 @@ struct PlannerChoice {
   int threads = 1;
   std::string log_name;  ///< OMPL planner name, e.g. "geometric_rrt-2t"
   std::string label;     ///< for tables and legends
+  bool paper_defaults = false;  ///< "planner:tree:paper": the paper's search, no shortcutting
 };
 
-/// "planner[:tree]" (the tree only matters to Fibration-RRT and ompl-qrrt) or "drrt[:seconds]".
+/// "planner[:tree[:paper]]" (the tree only matters to Fibration-RRT and ompl-qrrt; "paper" runs
+/// the paper's search exactly, PlannerSettings::paper_defaults) or "drrt[:seconds]".
 PlannerChoice parsePlannerChoice(const std::string& name, int threads, bool several_thread_counts, double time_scale) {
   const auto colon = name.find(':');
   const std::string base = name.substr(0, colon);
@@ -96,7 +98,14 @@ PlannerChoice parsePlannerChoice(const std::string& name, int threads, bool seve
         throw std::invalid_argument("'" + name + "': drrt:T needs T, the roadmap seconds per robot, a number > 0");
       c.drrt_roadmap_time_s = t;
     } else {
-      const auto tree = engine::parseTreeChoice(arg);
+      std::string tree_name = arg;
+      if (const auto second = tree_name.find(':'); second != std::string::npos) {
+        if (tree_name.substr(second + 1) != "paper")
+          throw std::invalid_argument("unknown mode in '" + name + "' (only 'paper' may follow the tree)");
+        c.paper_defaults = true;
+        tree_name.resize(second);
+      }
+      const auto tree = engine::parseTreeChoice(tree_name);
       if (!tree) throw std::invalid_argument("unknown tree in '" + name + "' (scenario, none, decomposition, prioritization)");
       c.tree = *tree;
     }
@@ -170,6 +179,7 @@ RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double ti
     settings.seed = job.seed;
     settings.threads = p.threads;
     settings.drrt_roadmap_time_s = p.drrt_roadmap_time_s;
+    settings.paper_defaults = p.paper_defaults;
     settings.use_scenario_overrides = false;  // the paper's benchmarks use the planners' defaults
     const engine::Result r = engine::solve(*e.problem, settings);
     const engine::Problem& problem = *e.problem;
@@ -181,6 +191,8 @@ RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double ti
     row.path_states = r.path.size();
     for (std::size_t i = 1; i < r.path.size(); ++i)
       row.path_length += problem.space.distance(r.path[i - 1].data(), r.path[i].data());
+    row.raw_path_length = r.raw_path.empty() ? row.path_length : r.raw_path_length;
+    row.simplify_time_s = r.simplify_time_s;
     row.goal_distance = r.goal_distance;
     row.range = r.range;
     row.goal_bias = r.goal_bias;

@@ -72,6 +72,15 @@ struct SolveOptions {
   std::size_t save_trees = 0;
   bool quiet = false;
   double drrt_roadmap_time_s = 1.0;
+  // Issue 13: tracing, the paper's mode, shortcutting.
+  std::string trace;
+  bool paper_defaults = false;
+  bool no_simplify = false;
+  std::optional<double> simplify_time_s;
+  // Each tail remedy alone (for measuring them one by one).
+  bool no_alternative_paths = false, no_child_shortcuts = false;
+  std::optional<double> block_moves;
+  std::optional<std::uint64_t> restart_unit;
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -134,6 +143,14 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.max_memory_mb = o.max_memory_mb;
   settings.keep_search_tree_vertices = o.save_trees;
   if (const std::string error = applyTreeOptions(o, settings); !error.empty()) return badInput(error);
+  settings.paper_defaults = o.paper_defaults;
+  settings.simplify = !o.no_simplify;
+  settings.simplify_time_s = o.simplify_time_s;
+  settings.trace_path = o.trace;
+  settings.alternative_paths = !o.no_alternative_paths;
+  settings.shortcut_child_paths = !o.no_child_shortcuts;
+  if (o.block_moves) settings.block_moves = *o.block_moves;
+  if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
   // The solve ends early enough to write the result files within the budget as well.
   scheduler::StopToken stop;
   stop.setDeadline(call_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
@@ -159,6 +176,9 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
     std::printf("path         %zu states, length %.3f (%s metric)\n", result.path.size(),
                 json["path_length"].get<double>(),
                 problem.space.metric() == spaces::Metric::LInfinity ? "L-infinity" : "L2");
+    if (!result.raw_path.empty())
+      std::printf("shortened    from %zu states, length %.3f, in %.3f s\n", result.raw_path.size(),
+                  result.raw_path_length, result.simplify_time_s);
     if (result.nodes.size() > 1) {
       std::printf("tree         %s, %zu nodes\n", engine::toString(settings.tree), result.nodes.size());
       for (const auto& n : result.nodes)
@@ -303,6 +323,21 @@ int main(int argc, char** argv) {
                         "Keep up to N vertices of each search tree in the result (for fibtree view --tree)")
       ->check(numberAtLeast(1, true));
   solve_cmd->add_flag("--quiet", solve.quiet, "Print nothing");
+  solve_cmd->add_option("--trace", solve.trace, "Write a JSON-lines trace of the Fibration-RRT search to this file");
+  solve_cmd->add_flag("--paper-defaults", solve.paper_defaults,
+                      "The paper's search exactly (no tail remedies, no shortcutting)");
+  solve_cmd->add_flag("--no-simplify", solve.no_simplify, "Return the planner's path as it is (no shortcutting)");
+  solve_cmd->add_option("--simplify-time", solve.simplify_time_s, "Wall-clock bound on shortcutting the path, seconds (default: 1500 attempts, no clock)")
+      ->check(numberAtLeast(0, true));
+  solve_cmd->add_flag("--no-alternative-paths", solve.no_alternative_paths,
+                      "Solved nodes publish only their first path (tail remedy off)");
+  solve_cmd->add_flag("--no-child-shortcuts", solve.no_child_shortcuts,
+                      "Nodes below the root publish their paths unshortened (tail remedy off)");
+  solve_cmd->add_option("--block-moves", solve.block_moves,
+                        "Share of a parallel fibration's iterations that move one child only (default 0: off)")
+      ->check(CLI::Range(0.0, 1.0));
+  solve_cmd->add_option("--restart-unit", solve.restart_unit,
+                        "Restart a stalled root after unit x luby(k) iterations (default 0: never)");
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
   bool tree_dot = false;

@@ -20,7 +20,7 @@ constexpr const char* kColumns[] = {"job",        "jobs",        "group",       
                                     "threads",    "run",         "seed",         "time_limit_s", "solved",
                                     "outcome",    "status",      "time_s",       "iterations", "vertices",
                                     "collision_checks", "path_states", "path_length", "goal_distance", "range",
-                                    "goal_bias",  "path_correct", "message"};
+                                    "goal_bias",  "path_correct", "raw_path_length", "simplify_time_s", "message"};
 constexpr std::size_t kColumnCount = sizeof kColumns / sizeof kColumns[0];
 
 std::string number(double v) {
@@ -89,6 +89,14 @@ std::string seconds(double v) {
   return buf;
 }
 
+// A median path length; "-" without solved runs.
+std::string length(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 // The rows of one group and planner, in job order, and the groups in order of their first job.
 struct Block {
   std::string planner;
@@ -134,7 +142,8 @@ void writeRun(std::ostream& out, const RunRow& r) {
       << quoted(r.outcome) << "," << quoted(r.status) << "," << number(r.time_s) << "," << r.iterations << ","
       << r.vertices << "," << r.collision_checks << "," << r.path_states << "," << number(r.path_length) << ","
       << number(r.goal_distance) << "," << number(r.range) << "," << number(r.goal_bias) << ","
-      << (r.path_correct ? 1 : 0) << "," << quoted(r.message) << "\n";
+      << (r.path_correct ? 1 : 0) << "," << number(r.raw_path_length) << "," << number(r.simplify_time_s) << ","
+      << quoted(r.message) << "\n";
 }
 
 RunRow parseRun(const std::string& line) {
@@ -168,6 +177,8 @@ RunRow parseRun(const std::string& line) {
   r.range = parseNumber<double>(f[i], kColumns[i]), ++i;
   r.goal_bias = parseNumber<double>(f[i], kColumns[i]), ++i;
   r.path_correct = parseNumber<int>(f[i], kColumns[i]) != 0, ++i;
+  r.raw_path_length = parseNumber<double>(f[i], kColumns[i]), ++i;
+  r.simplify_time_s = parseNumber<double>(f[i], kColumns[i]), ++i;
   r.message = f[i++];
   return r;
 }
@@ -218,18 +229,25 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
     for (const Block& b : g.planners) most = std::max(most, b.runs.size());
     s << g.name << " (" << most << " runs per planner, time limit " << seconds(g.max_limit_s) << " s)\n";
     char line[512];
-    std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s  %s\n", "planner", "solved", "95% CI (Wilson)",
-                  "median s", "q1 s", "q3 s", "failures");
+    std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s %9s %9s %9s %9s  %s\n", "planner", "solved",
+                  "95% CI (Wilson)", "median s", "q1 s", "q3 s", "p90 s", "max s", "raw len", "length", "failures");
     s << line;
     for (const Block& b : g.planners) {
       int solved = 0;
-      std::vector<double> times;
+      std::vector<double> times, raw_lengths, lengths;
       std::map<std::string, int> failures;
       double limit = 0.0;
       for (const RunRow* r : b.runs) {
         limit = std::max(limit, r->time_limit_s);
-        if (r->solved()) ++solved, times.push_back(r->time_s);
-        else ++failures[r->outcome], times.push_back(HUGE_VAL);
+        if (r->solved()) {
+          ++solved;
+          times.push_back(r->time_s);
+          raw_lengths.push_back(r->raw_path_length);
+          lengths.push_back(r->path_length);
+        } else {
+          ++failures[r->outcome];
+          times.push_back(HUGE_VAL);
+        }
       }
       const int n = static_cast<int>(b.runs.size());
       const RateInterval ci = wilsonInterval(solved, n);
@@ -238,9 +256,11 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
       char cell[64], interval[64];
       std::snprintf(cell, sizeof cell, "%d/%d", solved, n);
       std::snprintf(interval, sizeof interval, "[%.2f, %.2f]", ci.low, ci.high);
-      std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s  %s\n", b.planner.c_str(), cell, interval,
-                    seconds(quantile(times, 0.5)).c_str(), seconds(quantile(times, 0.25)).c_str(),
-                    seconds(quantile(times, 0.75)).c_str(), why.empty() ? "-" : why.c_str());
+      std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s %9s %9s %9s %9s  %s\n", b.planner.c_str(), cell,
+                    interval, seconds(quantile(times, 0.5)).c_str(), seconds(quantile(times, 0.25)).c_str(),
+                    seconds(quantile(times, 0.75)).c_str(), seconds(quantile(times, 0.9)).c_str(),
+                    seconds(quantile(times, 1.0)).c_str(), length(quantile(raw_lengths, 0.5)).c_str(),
+                    length(quantile(lengths, 0.5)).c_str(), why.empty() ? "-" : why.c_str());
       s << line;
     }
   }

@@ -27,6 +27,8 @@ struct RunRow {
   std::uint64_t iterations = 0, vertices = 0, collision_checks = 0;
   std::size_t path_states = 0;
   double path_length = 0.0, goal_distance = 0.0, range = 0.0, goal_bias = 0.0;
+  double raw_path_length = 0.0;  ///< the planner's path before shortcutting (= path_length if not shortened)
+  double simplify_time_s = 0.0;  ///< seconds spent shortcutting
   bool path_correct = false;  ///< the path passed the independent re-check
   std::string message;
 
@@ -44,8 +46,9 @@ std::vector<RunRow> readRuns(const std::string& path);
 /// Rows in job order; throws std::runtime_error when two rows claim one job (overlapping shards).
 std::vector<RunRow> mergeRuns(std::vector<std::vector<RunRow>> parts, const std::vector<std::string>& sources);
 
-/// Per group: solved/runs with a 95 % Wilson interval, median and quartiles over all runs
-/// (failures count as +inf) and the failures by kind. Deterministic in the rows.
+/// Per group: solved/runs with a 95 % Wilson interval, median, quartiles, 90th percentile and
+/// maximum over all runs (failures count as +inf), the medians of the raw and shortened path
+/// lengths over the solved runs, and the failures by kind. Deterministic in the rows.
 std::string summaryTable(const std::vector<RunRow>& rows);
 /// summary.txt (the note first, then the table) and one <group>-success.svg per group in `dir`.
 void writeSummary(const std::vector<RunRow>& rows, const std::string& note, const std::string& dir);

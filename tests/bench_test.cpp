@@ -82,7 +82,8 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
   ASSERT_TRUE(std::getline(in, header));
   EXPECT_EQ(header,
             "job,jobs,group,scenario,planner,threads,run,seed,time_limit_s,solved,outcome,status,time_s,iterations,"
-            "vertices,collision_checks,path_states,path_length,goal_distance,range,goal_bias,path_correct,message");
+            "vertices,collision_checks,path_states,path_length,goal_distance,range,goal_bias,path_correct,"
+            "raw_path_length,simplify_time_s,message");
   const auto rows = cli::readRuns(csv.string());
   ASSERT_EQ(rows.size(), 6u);
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -90,6 +91,8 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
     EXPECT_EQ(rows[i].jobs, 6u);
     EXPECT_EQ(rows[i].scenario, "disks-in-crossing");
     EXPECT_EQ(rows[i].solved(), rows[i].status == "exact" && rows[i].path_correct) << rows[i].message;
+    // Shortcutting only ever shortens; the raw length is the planner's own path.
+    if (rows[i].solved()) EXPECT_LE(rows[i].path_length, rows[i].raw_path_length);
   }
   EXPECT_TRUE(fs::exists(out / "summary.txt"));
 
@@ -143,6 +146,8 @@ TEST_F(BenchTest, NamesPlannersByThreadCountWhenSeveralAreBenchmarked) {
 TEST_F(BenchTest, RefusesBadInput) {
   cli::BenchOptions o = smallBench(dir_);
   o.planners = {"no-such-planner"};
+  EXPECT_EQ(cli::runBench(o), 2);
+  o.planners = {"fibration-rrt:scenario:fast"};  // only "paper" may follow the tree
   EXPECT_EQ(cli::runBench(o), 2);
   o = smallBench(dir_);
   o.runs = 0;
@@ -217,6 +222,8 @@ TEST(BenchStats, RunRowsSurviveTheirCsvRoundTrip) {
   r.status = "exact";
   r.time_s = 0.1 + 0.2;
   r.path_length = 1.0 / 3.0;
+  r.raw_path_length = 2.0 / 3.0;
+  r.simplify_time_s = 0.125;
   r.message = "line one\nline two";
   std::ostringstream s;
   cli::writeRun(s, r);
@@ -227,6 +234,8 @@ TEST(BenchStats, RunRowsSurviveTheirCsvRoundTrip) {
   EXPECT_EQ(back.message, r.message);
   EXPECT_EQ(back.time_s, r.time_s);
   EXPECT_EQ(back.path_length, r.path_length);
+  EXPECT_EQ(back.raw_path_length, r.raw_path_length);
+  EXPECT_EQ(back.simplify_time_s, r.simplify_time_s);
   EXPECT_TRUE(back.solved());
   EXPECT_THROW(cli::parseRun("1,2,3"), std::invalid_argument);
 
@@ -242,6 +251,83 @@ TEST(BenchStats, RunRowsSurviveTheirCsvRoundTrip) {
   fs::remove(file);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1].message, r.message);
+}
+
+// The tail columns: p90 and max over all runs (a failure is +inf, shown "-"), path lengths over
+// the solved runs only.
+TEST(BenchStats, SummaryTableShowsTheTailAndBothPathLengths) {
+  std::vector<cli::RunRow> rows;
+  for (int k = 0; k < 10; ++k) {
+    cli::RunRow r;
+    r.job = static_cast<std::size_t>(k);
+    r.jobs = 20;
+    r.group = "G";
+    r.planner = "all-solved";
+    r.run = k;
+    r.time_limit_s = 60.0;
+    r.outcome = "solved";
+    r.status = "exact";
+    r.time_s = k + 1.0;                // 1 .. 10: p90 9.1, max 10
+    r.raw_path_length = 10.0 + k;      // median 14.5
+    r.path_length = 5.0 + k;           // median 9.5
+    rows.push_back(r);
+    r.job += 10;
+    r.planner = "one-timeout";
+    if (k == 9) r.outcome = "timeout", r.status = "timeout", r.time_s = 60.0, r.raw_path_length = r.path_length = 1e9;
+    rows.push_back(r);
+  }
+  const std::string table = cli::summaryTable(rows);
+  std::istringstream lines(table);
+  std::string line, header, all, one;
+  while (std::getline(lines, line)) {
+    if (line.find("p90 s") != std::string::npos) header = line;
+    if (line.find("all-solved") != std::string::npos) all = line;
+    if (line.find("one-timeout") != std::string::npos) one = line;
+  }
+  auto cells = [](const std::string& l) {
+    std::istringstream in(l);
+    std::vector<std::string> v;
+    for (std::string w; in >> w;) v.push_back(w);
+    return v;
+  };
+  ASSERT_FALSE(header.empty()) << table;
+  for (const char* column : {"max s", "raw len", "length"}) EXPECT_NE(header.find(column), std::string::npos) << table;
+  // planner, solved, "[low,", "high]", median, q1, q3, p90, max, raw len, length, failures
+  const auto a = cells(all), b = cells(one);
+  ASSERT_EQ(a.size(), 12u) << all;
+  EXPECT_EQ(a[1], "10/10");
+  EXPECT_EQ(a[4], "5.5");
+  EXPECT_EQ(a[7], "9.1");
+  EXPECT_EQ(a[8], "10");
+  EXPECT_EQ(a[9], "14.5");
+  EXPECT_EQ(a[10], "9.5");
+  ASSERT_EQ(b.size(), 13u) << one;  // failures: "timeout 1"
+  EXPECT_EQ(b[1], "9/10");
+  EXPECT_EQ(b[8], "-");   // the timeout is the maximum
+  EXPECT_EQ(b[9], "14");  // the timeout's lengths are not counted: 10 .. 18
+  EXPECT_EQ(b[10], "9");
+}
+
+// "planner:tree:paper" runs the paper's search: no shortcutting, so both lengths agree.
+TEST_F(BenchTest, PaperSpellingRunsWithoutShortcutting) {
+  cli::BenchOptions o = smallBench(dir_);
+  o.planners = {"fibration-rrt:scenario:paper", "fibration-rrt"};
+  o.runs = 2;
+  ASSERT_EQ(cli::runBench(o), 0);
+  const auto rows = cli::readRuns((dir_ / "runs.csv").string());
+  ASSERT_EQ(rows.size(), 4u);
+  bool shortened = false;
+  for (const auto& r : rows) {
+    ASSERT_TRUE(r.solved()) << r.planner << ": " << r.message;
+    if (r.planner == "fibration-rrt:scenario:paper") {
+      EXPECT_EQ(r.raw_path_length, r.path_length);
+      EXPECT_EQ(r.simplify_time_s, 0.0);
+    } else {
+      EXPECT_LE(r.path_length, r.raw_path_length);
+      shortened = shortened || r.path_length < r.raw_path_length;
+    }
+  }
+  EXPECT_TRUE(shortened) << "shortcutting shortened no path of the default mode";
 }
 
 TEST_F(BenchTest, ACrashingRunIsAFailureAndTheCampaignGoesOn) {

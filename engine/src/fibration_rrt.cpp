@@ -12,6 +12,8 @@
 #include "outcome.hpp"
 #include "partial_section.hpp"
 #include "restriction.hpp"
+#include "root_restarts.hpp"
+#include "search_trace.hpp"
 #include "section_search.hpp"
 #include "task_steering.hpp"
 
@@ -71,7 +73,7 @@ struct alignas(64) WorkerState {
 template <class SectionFn, class SolvedFn>
 void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlanner>>& planners,
                const PlannerSettings& settings, scheduler::StopToken& stop, std::vector<WorkerState>& workers,
-               scheduler::QuantumSizer& sizer, SectionFn&& sectionSearch, SolvedFn&& noteSolved) {
+               scheduler::QuantumSizer& sizer, SectionFn&& sectionSearch, SolvedFn&& noteSolved, SearchTrace* trace) {
   struct Slot {
     int node = 0;
     std::uint64_t quantum = 0, iterations = 0;  // what to run
@@ -127,6 +129,7 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
       sizer.record(slot.node, slot.done);
       sched.setQuantumIterations(slot.node, sizer.iterations(slot.node));
       noteSolved(slot.node);
+      if (trace) trace->quantumDone(slot.node);
     }
     noteSolved(0);
   }
@@ -182,6 +185,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   const int n = tree.size();
   std::vector<std::unique_ptr<NodePlanner>> planners(n);
   const std::shared_ptr<MemoryBudget> budget = makeBudget(settings);
+  NodeSetup root_setup;
   std::vector<std::shared_ptr<const PartialRestrictionSampler>> lift_samplers(n);
   int max_state = 0;
   for (int i : postOrder(tree)) {
@@ -216,6 +220,18 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     setup.max_vertices = settings.max_vertices;
     setup.budget = budget;
     setup.stop_when_solved = i == 0;
+    setup.publish_alternatives = i != 0 && !settings.paper_defaults && settings.alternative_paths;
+    // Only below a parallel fibration, where the paths must be coordinated: below a sequential
+    // one a shortcut path hugs the obstacles the robots above must pass (forest-prioritization
+    // seed 1 then went unsolved in 240 s).
+    setup.shortcut_published = i != 0 && !settings.paper_defaults && settings.shortcut_child_paths &&
+                               tree.node(node.parent).children.size() > 1;
+    setup.goal_check_partial = !settings.paper_defaults;
+    if (!settings.paper_defaults && settings.block_moves > 0.0 && node.children.size() > 1) {
+      for (int c : node.children) setup.move_blocks.push_back(tree.childAxesInParent(c));
+      setup.block_move_probability = settings.block_moves;
+    }
+    setup.shortcut_seed = spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x5c);
     if (tree.hasPartialChild(i)) {
       auto sampler = std::make_shared<PartialRestrictionSampler>(tree, i, children, settings);
       lift_samplers[i] = sampler;
@@ -225,8 +241,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
       addTaskSteering(tree, i, motion, setup);
     }
+    if (i == 0) root_setup = setup;
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }
+  // Restarts of a stalled root (not in the paper's mode; not in deterministic rounds, whose merge
+  // holds the one root); a root-only tree has nothing below to keep, and restarting it would only
+  // throw its work away.
+  const bool restartable = !settings.paper_defaults && !settings.deterministic && n > 1;
+  RootRestarts restarts(*planners[0], root_setup, restartable ? settings.restart_unit_iterations : 0);
 
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
@@ -244,13 +266,25 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     started[i].store(false);
     first_solution_s[i].store(-1.0);
   }
+  std::unique_ptr<SearchTrace> trace;
+  if (!settings.trace_path.empty()) {
+    try {
+      trace = std::make_unique<SearchTrace>(settings.trace_path, settings.trace_interval_s, tree, planners);
+    } catch (const std::runtime_error& e) {
+      result.status = Status::InvalidInput;
+      result.message = e.what();
+      return;
+    }
+  }
   const auto t0 = Clock::now();
-  auto planner_of = [&](int id) -> NodePlanner& { return *planners[id]; };
-  auto noteSolved = [&](int id) {
-    if (!planners[id]->solved() || !sched.markSolved(id)) return;
+  auto planner_of = [&](int id) -> NodePlanner& { return id == 0 ? restarts.current() : *planners[id]; };
+  // `by`: the planner a quantum ran on (a retired root may still solve in its last quantum).
+  auto noteSolvedBy = [&](int id, const NodePlanner& by) {
+    if (!by.solved() || !sched.markSolved(id)) return;
     first_solution_s[id].store(std::chrono::duration<double>(Clock::now() - t0).count());
     if (id == 0) stop.requestStop(scheduler::StopReason::Solved);
   };
+  auto noteSolved = [&](int id) { noteSolvedBy(id, planner_of(id)); };
   // Nodes solved by their start (start already in the goal region) count from the beginning.
   for (int i = 0; i < n; ++i)
     if (planners[i]->solved() && tree.isLeaf(i)) noteSolved(i);
@@ -259,19 +293,22 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
-      if (tree.kindBelow(id) == FibrationKind::Partial)
-        PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run();
-      else
-        SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
+      const std::size_t before = planner_of(id).vertices();
+      const auto started_at = Clock::now();
+      const bool reached = tree.kindBelow(id) == FibrationKind::Partial
+                               ? PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run()
+                               : SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
+      if (trace)
+        trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
     }
   };
   if (settings.deterministic) {
-    runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved);
+    runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved, trace.get());
   } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
-    NodePlanner& planner = *planners[id];
     WorkerState& w = workers[static_cast<std::size_t>(worker)];
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
     sectionSearch(id, rng, w.ctx);
+    NodePlanner& planner = planner_of(id);
     if (id != 0 || !planner.solved()) {
       const WorkerState::Counters before = w.counters();
       const auto started_at = Clock::now();
@@ -283,25 +320,38 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       sizer.record(id, done);
       sched.setQuantumIterations(id, sizer.iterations(id));
     }
-    sched.setVertexCount(id, planner.vertices());
-    noteSolved(id);
+    noteSolvedBy(id, planner);
+    if (id == 0) {
+      if (const NodePlanner* fresh = restarts.afterQuantum(planner)) {
+        started[0].store(false);  // the new root runs its own section search first
+        if (trace) trace->rootRestarted(*fresh, restarts.restarts(), planner.iterations(), planner.vertices());
+      }
+    }
+    sched.setVertexCount(id, planner_of(id).vertices());
+    if (trace) trace->quantumDone(id);
   }, arenaChoice(settings));
 
   for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
   for (int i = 0; i < n; ++i) {
-    result.iterations += planners[i]->iterations();
-    result.vertices += planners[i]->vertices();
-    result.tree_bytes += planners[i]->treeBytes();
-    result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), planners[i]->vertices(),
-                            planners[i]->iterations(), first_solution_s[i].load()});
+    std::uint64_t iterations = 0, vertices = 0;
+    for (const NodePlanner* p : i == 0 ? restarts.all() : std::vector<NodePlanner*>{planners[i].get()}) {
+      iterations += p->iterations();
+      vertices += p->vertices();
+      result.tree_bytes += p->treeBytes();
+    }
+    result.iterations += iterations;
+    result.vertices += vertices;
+    result.nodes.push_back({tree.node(i).name, tree.node(i).space.dof(), vertices, iterations, first_solution_s[i].load()});
     if (lift_samplers[i]) {
       result.nodes.back().lift_attempts = lift_samplers[i]->lifts();
       result.nodes.back().lift_failures = lift_samplers[i]->liftFailures();
     }
     if (settings.keep_search_tree_vertices > 0)
-      result.search_trees.push_back(keepSearchTree(planners[i]->store(), i, settings.keep_search_tree_vertices));
+      result.search_trees.push_back(keepSearchTree(planner_of(i).store(), i, settings.keep_search_tree_vertices));
   }
-  const NodePlanner& root = *planners[0];
+  result.root_restarts = restarts.restarts();
+  const NodePlanner& root = restarts.best();
+  if (trace) trace->finish(root.solved() ? "solved" : "unsolved");
   if (root.solved()) {
     result.status = Status::Exact;
     result.path = root.path();

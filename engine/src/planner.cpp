@@ -8,6 +8,7 @@
 #include "fibration_rrt.hpp"
 #include "ompl_bridge.hpp"
 #include "rrt.hpp"
+#include "shortcut_step.hpp"
 #include "solve_context.hpp"
 
 namespace fibtree::engine {
@@ -44,6 +45,9 @@ void checkSettings(const PlannerSettings& s) {
   require(s.side_step_branching >= 0 && s.side_step_depth >= 0 && s.side_step_fiber_tries >= 0,
           "side_step_branching, side_step_depth and side_step_fiber_tries must be >= 0");
   require(s.max_permutations >= 1, "max_permutations must be >= 1");
+  require(inUnit(s.block_moves), "block_moves must be in [0, 1]");
+  require(!s.simplify_time_s || nonNegative(*s.simplify_time_s), "simplify_time_s must be a finite number >= 0");
+  require(s.trace_interval_s > 0.0 && std::isfinite(s.trace_interval_s), "trace_interval_s must be a finite number > 0");
   require(s.drrt_roadmap_time_s > 0.0 && std::isfinite(s.drrt_roadmap_time_s),
           "drrt_roadmap_time_s must be a finite number > 0");
   require(s.planner != PlannerKind::OmplPrrt || !s.max_memory_mb,
@@ -99,21 +103,9 @@ detail::ResolvedSettings resolve(const Problem& problem, const PlannerSettings& 
   return r;
 }
 
-// Everything after validation. Throws TreeError for a tree that cannot be built; any other
-// exception is a bug.
-void plan(const Problem& problem, const PlannerSettings& settings, scheduler::StopToken& stop, Result& result) {
-  const auto exact = problem.makeChecker();
-  for (const auto* which : {&problem.start, &problem.goal}) {
-    const std::string why = exact->explainInvalid(which->data());
-    if (!why.empty()) {
-      result.status = Status::InvalidInput;
-      result.message = std::string(which == &problem.start ? "start" : "goal") + " is invalid: " + why;
-      return;
-    }
-  }
-  const auto checker = plannersChecker(problem, settings, exact, result);
-  auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
-  const detail::ResolvedSettings resolved = resolve(problem, settings, result);
+// The chosen planner's search (no default: -Wswitch names a kind without a branch).
+void runPlanner(const Problem& problem, const PlannerSettings& settings, const detail::ResolvedSettings& resolved,
+                const std::shared_ptr<collision::MotionValidator>& motion, scheduler::StopToken& stop, Result& result) {
   switch (settings.planner) {
     case PlannerKind::OmplRrt:
     case PlannerKind::OmplPrrt:
@@ -134,6 +126,27 @@ void plan(const Problem& problem, const PlannerSettings& settings, scheduler::St
       return;
   }
   throw std::logic_error("solve: planner kind " + std::to_string(static_cast<int>(settings.planner)) + " has no branch");
+}
+
+// Everything after validation. Throws TreeError for a tree that cannot be built; any other
+// exception is a bug.
+void plan(const Problem& problem, const PlannerSettings& settings, Clock::time_point started, scheduler::StopToken& stop,
+          Result& result) {
+  const auto exact = problem.makeChecker();
+  for (const auto* which : {&problem.start, &problem.goal}) {
+    const std::string why = exact->explainInvalid(which->data());
+    if (!why.empty()) {
+      result.status = Status::InvalidInput;
+      result.message = std::string(which == &problem.start ? "start" : "goal") + " is invalid: " + why;
+      return;
+    }
+  }
+  const auto checker = plannersChecker(problem, settings, exact, result);
+  auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
+  const detail::ResolvedSettings resolved = resolve(problem, settings, result);
+  runPlanner(problem, settings, resolved, motion, stop, result);
+  // Shortcutting (issue 13) with the planners' own validator, within the solve's deadline.
+  detail::shortenSolvedPath(settings, *motion, started, stop.deadline(), stop.parent(), result);
 }
 
 }  // namespace
@@ -158,7 +171,7 @@ Result solve(const Problem& problem, const PlannerSettings& settings, const sche
   stop.setDeadline(t0 + std::chrono::duration_cast<Clock::duration>(
                             std::chrono::duration<double>(std::min(settings.time_limit_s, 1e9))));
   try {
-    plan(problem, settings, stop, result);
+    plan(problem, settings, t0, stop, result);
   } catch (const TreeError& e) {
     result = Result{};
     result.planner = toString(settings.planner);

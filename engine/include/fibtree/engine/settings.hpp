@@ -99,6 +99,29 @@ struct PlannerSettings {
   // dRRT (PlannerKind::Drrt): seconds of PRM roadmap construction per robot, inside the time limit.
   double drrt_roadmap_time_s = 1.0;
 
+  // Search tails, tracing and path shortcutting (issue 13; docs/DESIGN.md "Search tails").
+  /// The paper's search exactly as first landed (bit-identical at one thread): none of the tail
+  /// remedies below, and no shortcutting.
+  bool paper_defaults = false;
+  /// Nodes below a parallel fibration shortcut their solution paths before the node above uses them.
+  bool shortcut_child_paths = true;
+  /// Solved nodes below the root publish alternative solution paths as they keep growing.
+  bool alternative_paths = true;
+  /// Parallel fibrations: the share of iterations that move one child's coordinates only
+  /// (measured slower on multi-disks, no gain on cube-robots: off by default).
+  double block_moves = 0.0;
+  /// Restart a stalled root after unit x luby(k) iterations of its k-th attempt (0: never; off
+  /// by default: no measured gain, and a unit of 2000 slowed multi-disks down).
+  std::uint64_t restart_unit_iterations = 0;
+  /// Shorten the returned path (engine/shortcut.hpp) within the time limit: at most 1500 attempts
+  /// (300 in a row without gain end it), and at most `simplify_time_s` if set (a wall-clock bound:
+  /// unset, the result stays a function of the seed).
+  bool simplify = true;
+  std::optional<double> simplify_time_s;
+  /// Write a JSON-lines trace of the Fibration-RRT search here (empty: none), every interval.
+  std::string trace_path;
+  double trace_interval_s = 0.05;
+
   // Search-tree export (fibtree view --tree), as OMPL's getPlannerData hands back the graph a
   // run built: per tree node, up to this many of its search tree's vertices, spread evenly over
   // insertion order, are copied into Result::search_trees when the solve ends. 0: none.
@@ -158,6 +181,12 @@ struct Result {
   double margin_scale = 0.0;  ///< safety margin used: 1 full, 0.5 or 0.25 shrunk, 0 none
   std::vector<NodeStats> nodes;
   std::string message;  ///< why the input was invalid, or what went wrong inside
+  // Shortcutting (issue 13): lengths in the space's metric; equal when nothing was shortened.
+  double raw_path_length = 0.0;  ///< the planner's path, before shortcutting
+  double path_length = 0.0;      ///< the returned path
+  double simplify_time_s = 0.0;
+  int root_restarts = 0;  ///< Fibration-RRT: how often a stalled root was restarted
+  std::vector<std::vector<double>> raw_path;  ///< the planner's path when it was shortened, else empty
   std::vector<SearchTree> search_trees;  ///< see PlannerSettings::keep_search_tree_vertices
 
   bool solved() const { return status == Status::Exact; }
