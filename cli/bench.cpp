@@ -135,6 +135,7 @@ struct Entry {
   std::vector<PlannerChoice> planners;
   int runs = 1;
   double time_limit_s = 0.0;  ///< scaled
+  bool scenario_settings = true;  ///< apply the scenario's planner_settings (as `fibtree solve` does)
 };
 
 struct Job {
@@ -180,7 +181,7 @@ RunRow runHere(const Entry& e, const PlannerChoice& p, const Job& job, double ti
     settings.threads = p.threads;
     settings.drrt_roadmap_time_s = p.drrt_roadmap_time_s;
     settings.paper_defaults = p.paper_defaults;
-    settings.use_scenario_overrides = false;  // the paper's benchmarks use the planners' defaults
+    settings.use_scenario_overrides = e.scenario_settings;  // as `fibtree solve`, unless --planner-defaults
     const engine::Result r = engine::solve(*e.problem, settings);
     const engine::Problem& problem = *e.problem;
     row.status = engine::toString(r.status);
@@ -367,8 +368,10 @@ std::string setupInfo(const Entry& e, const BenchOptions& o, const std::string& 
   s << "\nGoal configuration:";
   for (double v : p.space.toConfig(p.goal.data())) s << " " << fmt(v, 6);
   s << "\nGoal threshold: " << fmt(p.goal_threshold) << "\n";
-  s << "Planner settings: defaults for every planner (scenario planner_settings ignored), run k seeded "
-    << o.seed << " + k\n";
+  s << "Planner settings: "
+    << (e.scenario_settings ? "the scenario's planner_settings where it has them, else the defaults"
+                            : "defaults for every planner (scenario planner_settings ignored)")
+    << ", run k seeded " << o.seed << " + k\n";
   s << "Solved: exact status and a path the independent re-check accepts; every run in its own process\n";
   s << note;
   return s.str();
@@ -669,6 +672,7 @@ int runBench(const BenchOptions& options) {
       e.planners = cli_planners;
       e.runs = options.runs;
       e.time_limit_s = options.time_limit_s * options.time_scale;
+      e.scenario_settings = !options.planner_defaults;
       entries.push_back(std::move(e));
     }
     for (const auto& file : options.campaigns) {
@@ -688,6 +692,7 @@ int runBench(const BenchOptions& options) {
           }
         e.runs = ce.runs;
         e.time_limit_s = ce.time_limit_s * options.time_scale;
+        e.scenario_settings = !options.planner_defaults;
         entries.push_back(std::move(e));
       }
     }

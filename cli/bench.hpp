@@ -36,6 +36,9 @@ struct BenchOptions {
   int shard_index = 1, shard_count = 1;
   /// Called in each run's child process before the planner starts (instrumentation, tests).
   std::function<void(const BenchRun&)> before_run;
+  /// Ignore the scenarios' planner_settings (every planner on its defaults); off: the settings
+  /// `fibtree solve` uses, so that a bench run and a solve of the same seed agree.
+  bool planner_defaults = false;
   bool view = false;  ///< also write DIR/<scenario>-<planner>-view.html: each planner's best run in 3-D
 };
 

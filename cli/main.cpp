@@ -81,6 +81,7 @@ struct SolveOptions {
   bool no_alternative_paths = false, no_child_shortcuts = false;
   std::optional<double> block_moves;
   std::optional<std::uint64_t> restart_unit;
+  std::optional<std::uint64_t> fallback_after;
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -125,6 +126,16 @@ std::string applyTreeOptions(const SolveOptions& o, engine::PlannerSettings& set
   return {};
 }
 
+// Where a setting came from, as the solve's text output says it.
+const char* settingSource(engine::SettingSource source) {
+  switch (source) {
+    case engine::SettingSource::Caller: return "the command line";
+    case engine::SettingSource::Scenario: return "the scenario file";
+    case engine::SettingSource::Default: break;
+  }
+  return "the default";
+}
+
 // `call_start`: when the process began. --time-limit covers the whole call: loading, solving, output.
 int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   const auto planner = engine::parsePlanner(o.planner);
@@ -151,6 +162,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.shortcut_child_paths = !o.no_child_shortcuts;
   if (o.block_moves) settings.block_moves = *o.block_moves;
   if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
+  if (o.fallback_after) settings.fallback_after_iterations = *o.fallback_after;
   // The solve ends early enough to write the result files within the budget as well.
   scheduler::StopToken stop;
   stop.setDeadline(call_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
@@ -164,8 +176,9 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (!o.quiet) {
     std::printf("scenario     %s (%s, %zu robots, %d DoF)\n", o.scenario.c_str(), problem.name.c_str(),
                 problem.robots.size(), problem.space.dof());
-    std::printf("planner      %s (range %.3g, goal bias %.3g, %d thread%s, seed %llu)\n", result.planner.c_str(),
-                result.range, result.goal_bias, o.threads, o.threads == 1 ? "" : "s",
+    std::printf("planner      %s (range %.3g from %s, goal bias %.3g from %s, %d thread%s, seed %llu)\n",
+                result.planner.c_str(), result.range, settingSource(result.range_source), result.goal_bias,
+                settingSource(result.goal_bias_source), o.threads, o.threads == 1 ? "" : "s",
                 static_cast<unsigned long long>(o.seed));
     std::printf("solved       %s (%s)\n", result.solved() ? "yes" : "no", engine::toString(result.status));
     std::printf("time         %.3f s\n", result.time_s);
@@ -182,6 +195,13 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
     if (result.nodes.size() > 1) {
       std::printf("tree         %s, %zu nodes\n", engine::toString(settings.tree), result.nodes.size());
       for (const auto& n : result.nodes)
+        std::printf("  %-24s dim %-3d vertices %-8llu iterations %-8llu solved at %s\n", n.name.c_str(), n.dimension,
+                    static_cast<unsigned long long>(n.vertices), static_cast<unsigned long long>(n.iterations),
+                    n.first_solution_s < 0 ? "-" : (std::to_string(n.first_solution_s) + " s").c_str());
+      if (!result.fallback_nodes.empty())
+        std::printf("fallback     prioritized chain over the root's children%s\n",
+                    result.solved_by_fallback ? ": solved the problem" : "");
+      for (const auto& n : result.fallback_nodes)
         std::printf("  %-24s dim %-3d vertices %-8llu iterations %-8llu solved at %s\n", n.name.c_str(), n.dimension,
                     static_cast<unsigned long long>(n.vertices), static_cast<unsigned long long>(n.iterations),
                     n.first_solution_s < 0 ? "-" : (std::to_string(n.first_solution_s) + " s").c_str());
@@ -338,6 +358,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--restart-unit", solve.restart_unit,
                         "Restart a stalled root after unit x luby(k) iterations (default 0: never)");
+  solve_cmd->add_option("--fallback-after", solve.fallback_after,
+                        "A parallel root unsolved after N of its iterations shares its work with a prioritized chain "
+                        "(default 4000; 0: never)");
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
   bool tree_dot = false;
@@ -398,6 +421,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--seed", bench.seed, "Seed of the first run");
   bench_cmd->add_option("--out", bench.out_dir, "Output folder");
   bench_cmd->add_option("--data-dir", bench.data_dir, "Folder that scenario file names resolve against");
+  bench_cmd->add_flag("--planner-defaults", bench.planner_defaults,
+                      "Ignore the scenarios' planner_settings (default: apply them, as solve does)");
   bench_cmd->add_flag("--view", bench.view, "Also write a 3-D page per scenario for each planner's best run");
 
   cli::GraphOptions graph;

@@ -29,6 +29,8 @@ nlohmann::json resultToJson(const engine::Problem& problem, const engine::Result
   j["goal_distance"] = result.goal_distance;
   j["range"] = result.range;
   j["goal_bias"] = result.goal_bias;
+  j["range_source"] = engine::toString(result.range_source);
+  j["goal_bias_source"] = engine::toString(result.goal_bias_source);
   j["goal_mode"] = engine::toString(result.goal_mode);
   j["selector"] = engine::toString(result.selector);
   j["section_search"] = result.section_search;

@@ -230,7 +230,7 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
     s << g.name << " (" << most << " runs per planner, time limit " << seconds(g.max_limit_s) << " s)\n";
     char line[512];
     std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s %9s %9s %9s %9s  %s\n", "planner", "solved",
-                  "95% CI (Wilson)", "median s", "q1 s", "q3 s", "p90 s", "max s", "raw len", "length", "failures");
+                  "95% CI (Wilson)", "median s", "q1 s", "q3 s", "p90 s", "max s", "raw len", "length", "failures; settings");
     s << line;
     for (const Block& b : g.planners) {
       int solved = 0;
@@ -256,11 +256,21 @@ std::string summaryTable(const std::vector<RunRow>& rows) {
       char cell[64], interval[64];
       std::snprintf(cell, sizeof cell, "%d/%d", solved, n);
       std::snprintf(interval, sizeof interval, "[%.2f, %.2f]", ci.low, ci.high);
-      std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s %9s %9s %9s %9s  %s\n", b.planner.c_str(), cell,
+      // The settings the runs used (the same for every run of a planner unless a run failed early).
+      std::string used;
+      for (const RunRow* r : b.runs)
+        if (r->range > 0.0) {
+          char text[96];
+          std::snprintf(text, sizeof text, "range %.3g, goal bias %.3g", r->range, r->goal_bias);
+          used = text;
+          break;
+        }
+      std::snprintf(line, sizeof line, "  %-48s %8s %16s %9s %9s %9s %9s %9s %9s %9s  %s%s%s\n", b.planner.c_str(), cell,
                     interval, seconds(quantile(times, 0.5)).c_str(), seconds(quantile(times, 0.25)).c_str(),
                     seconds(quantile(times, 0.75)).c_str(), seconds(quantile(times, 0.9)).c_str(),
                     seconds(quantile(times, 1.0)).c_str(), length(quantile(raw_lengths, 0.5)).c_str(),
-                    length(quantile(lengths, 0.5)).c_str(), why.empty() ? "-" : why.c_str());
+                    length(quantile(lengths, 0.5)).c_str(), why.empty() ? "-" : why.c_str(), used.empty() ? "" : "; ",
+                    used.c_str());
       s << line;
     }
   }

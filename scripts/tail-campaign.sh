@@ -1,13 +1,26 @@
 #!/bin/sh
-# The reduced search-tail campaign of docs/BENCHMARKS.md ("Search tails"): the four scenarios whose
-# decomposition trees stalled, the paper's search (:paper) and the default search interleaved run
-# by run, one thread (bit-reproducible per seed), seeds 1..RUNS, LIMIT seconds each.
-#   scripts/tail-campaign.sh [FIBTREE] [RUNS] [LIMIT] [OUT]
+# The search-tail campaign of docs/BENCHMARKS.md ("Search tails"): the eight structural scenarios
+# with their own decomposition and prioritization trees, the paper's search (:paper) and the
+# default search interleaved run by run, one thread (bit-reproducible per seed), seeds 1..RUNS,
+# LIMIT seconds each. TREES: decomposition, prioritization or both (two bench runs one after the
+# other; run them as two processes side by side with OUT differing to halve the wall time).
+#   scripts/tail-campaign.sh [FIBTREE] [RUNS] [LIMIT] [OUT] [TREES]
 set -eu
 FIBTREE=${1:-build/bin/fibtree}
 RUNS=${2:-10}
 LIMIT=${3:-10}
 OUT=${4:-bench-tails}
-exec "$FIBTREE" bench airship-coordination-decomposition drones-in-pipe-decomposition forest-decomposition \
-  cube-robots-decomposition --planners fibration-rrt:scenario:paper,fibration-rrt:scenario --threads 1 \
-  --runs "$RUNS" --time-limit "$LIMIT" --seed 1 --out "$OUT"
+TREES=${5:-both}
+SCENARIOS="multi-disks airship-coordination mobile-navigation reeds-shepp cube-robots drones-in-pipe forest warehouse"
+run() {
+  files=""
+  for s in $SCENARIOS; do files="$files $s-$1"; done
+  # shellcheck disable=SC2086
+  "$FIBTREE" bench $files --planners fibration-rrt:scenario:paper,fibration-rrt:scenario --threads 1 \
+    --runs "$RUNS" --time-limit "$LIMIT" --seed 1 --out "$2"
+}
+case "$TREES" in
+  both) run decomposition "$OUT/decomposition" && run prioritization "$OUT/prioritization" ;;
+  decomposition | prioritization) run "$TREES" "$OUT" ;;
+  *) echo "tail-campaign.sh: TREES must be decomposition, prioritization or both, not '$TREES'" >&2; exit 2 ;;
+esac

@@ -7,12 +7,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
 
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/engine/shortcut.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "cli_run.hpp"
+#include "run_table.hpp"
 #include "root_restarts.hpp"
 #include "test_seed.hpp"
 
@@ -23,6 +25,8 @@ using namespace fibtree;
 engine::Problem scenario(const std::string& name) {
   return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
 }
+
+constexpr std::uint64_t kCubeSwapSeed = 3;
 
 engine::PlannerSettings oneThread(std::uint64_t seed) {
   engine::PlannerSettings s;
@@ -91,6 +95,55 @@ TEST(TailRemedies, SolveTheStalledAirshipSeedWithinABudgetThePapersModeCannot) {
   ASSERT_TRUE(remedied.solved()) << engine::toString(remedied.status);
   EXPECT_TRUE(engine::checkPath(problem, remedied.path).valid);
   EXPECT_LT(remedied.nodes[0].vertices, 1000u);
+}
+
+// The swap (docs/DESIGN.md, "Search tails"): cube-robots' leaf paths run through each other's
+// starts (robot A's goal is robot D's start), so no robot order of the root's section search and
+// no restriction around those paths gets the cubes past each other; the prioritized chain, whose
+// nodes add one cube at a time and let it move anywhere while the others follow their plans,
+// does. Within one vertex budget per tree (not the clock: the same on every machine) the paper's
+// mode and the engine without the chain stall, the engine with it solves.
+TEST(PrioritizedFallback, SolvesTheCubeSwapWithinABudgetThePapersModeAndTheRootAloneCannot) {
+  const engine::Problem problem = scenario("cube-robots-decomposition");
+  engine::PlannerSettings s = oneThread(kCubeSwapSeed);
+  s.max_vertices = 3000;  // per tree
+  s.simplify = false;
+  s.paper_defaults = true;
+  const engine::Result paper = engine::solve(problem, s);
+  EXPECT_EQ(paper.status, engine::Status::VertexLimit) << "the paper's mode: " << engine::toString(paper.status);
+  s.paper_defaults = false;
+  s.fallback_after_iterations = 0;
+  const engine::Result root_alone = engine::solve(problem, s);
+  EXPECT_EQ(root_alone.status, engine::Status::VertexLimit) << "without the chain: " << engine::toString(root_alone.status);
+  EXPECT_TRUE(root_alone.fallback_nodes.empty());
+  s.fallback_after_iterations = engine::PlannerSettings{}.fallback_after_iterations;
+  const engine::Result chained = engine::solve(problem, s);
+  ASSERT_TRUE(chained.solved()) << engine::toString(chained.status);
+  EXPECT_TRUE(engine::checkPath(problem, chained.path).valid);
+  ASSERT_EQ(chained.fallback_nodes.size(), 7u) << "chain nodes of 8..2 cubes (the 1-cube node is the leaf itself)";
+  EXPECT_EQ(chained.fallback_nodes[0].dimension, 24);
+  EXPECT_EQ(chained.fallback_nodes[6].dimension, 6);
+  std::uint64_t chain_iterations = 0;
+  for (const auto& n : chained.fallback_nodes) chain_iterations += n.iterations;
+  EXPECT_GT(chain_iterations, 0u);
+}
+
+// Free-running workers share the leaves with the chain (run under ThreadSanitizer by make
+// test-tsan): whatever solves, the path is valid; the chain did run.
+TEST(PrioritizedFallback, TwoFreeRunningThreadsShareTheLeavesWithTheChain) {
+  const engine::Problem problem = scenario("cube-robots-decomposition");
+  engine::PlannerSettings s = oneThread(fibtree::testing::testSeed(7));
+  s.threads = 2;
+  s.time_limit_s = 4;
+  s.fallback_after_iterations = 50;
+  s.simplify = false;
+  const engine::Result r = engine::solve(problem, s);
+  ASSERT_FALSE(r.fallback_nodes.empty()) << engine::toString(r.status);
+  if (r.solved()) {
+    EXPECT_TRUE(engine::checkPath(problem, r.path).valid);
+  } else {
+    EXPECT_TRUE(r.status == engine::Status::Approximate || r.status == engine::Status::Timeout) << engine::toString(r.status);
+  }
 }
 
 TEST(RootRestarts, LubySequence) {
@@ -228,3 +281,56 @@ TEST(Shortcut, CliNoSimplifyWritesTheRawPathAndTheDefaultReportsBothLengths) {
 }
 
 }  // namespace
+
+namespace {
+
+nlohmann::json readJson(const std::string& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+// Item 4 of issue 13: `fibtree solve` and `fibtree bench` run a built-in scenario with the same
+// settings (its planner_settings, disks-in-crossing: range 1, goal bias 0.1), so the same seed
+// does the same search, and both say which settings ran; `bench --planner-defaults` ignores
+// them, and a command-line value wins over the file's.
+TEST(Defaults, SolveAndBenchUseTheSameSettingsAndSaySo) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fibtree-defaults-test-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string json = (dir / "solve.json").string();
+  const auto solve = fibtree::testing::runCli("solve disks-in-crossing --threads 1 --seed 3 --output " + json);
+  ASSERT_EQ(solve.exit_code, 0) << solve.output;
+  EXPECT_NE(solve.output.find("range 1 from the scenario file, goal bias 0.1 from the scenario file"), std::string::npos)
+      << solve.output;
+  const nlohmann::json solved = readJson(json);
+  EXPECT_EQ(solved["range"].get<double>(), 1.0);
+  EXPECT_EQ(solved["range_source"], "scenario");
+  EXPECT_EQ(solved["goal_bias_source"], "scenario");
+
+  const auto bench = fibtree::testing::runCli("bench disks-in-crossing --planners fibration-rrt --runs 1 --seed 3 --out " +
+                                              (dir / "scenario").string());
+  ASSERT_EQ(bench.exit_code, 0) << bench.output;
+  EXPECT_NE(bench.output.find("range 1, goal bias 0.1"), std::string::npos) << bench.output;
+  const auto rows = cli::readRuns((dir / "scenario" / "runs.csv").string());
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].range, 1.0);
+  EXPECT_EQ(rows[0].goal_bias, 0.1);
+  EXPECT_EQ(rows[0].iterations, solved["iterations"].get<std::uint64_t>()) << "the same seed, the same search";
+
+  const auto defaults = fibtree::testing::runCli("bench disks-in-crossing --planners fibration-rrt --runs 1 --seed 3 "
+                                                 "--planner-defaults --out " + (dir / "defaults").string());
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.output;
+  const auto default_rows = cli::readRuns((dir / "defaults" / "runs.csv").string());
+  ASSERT_EQ(default_rows.size(), 1u);
+  const engine::Problem problem = scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/disks-in-crossing.yaml");
+  EXPECT_DOUBLE_EQ(default_rows[0].range, engine::defaults::kRangeShareOfExtent * problem.space.maxExtent());
+  EXPECT_EQ(default_rows[0].goal_bias, engine::defaults::kGoalBias);
+
+  const auto caller = fibtree::testing::runCli("solve disks-in-crossing --threads 1 --seed 3 --range 2");
+  EXPECT_NE(caller.output.find("range 2 from the command line, goal bias 0.1 from the scenario file"), std::string::npos)
+      << caller.output;
+  fs::remove_all(dir);
+}

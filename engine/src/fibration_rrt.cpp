@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <numeric>
 #include <set>
 
@@ -11,6 +12,7 @@
 #include "node_planner.hpp"
 #include "outcome.hpp"
 #include "partial_section.hpp"
+#include "prioritized_fallback.hpp"
 #include "restriction.hpp"
 #include "root_restarts.hpp"
 #include "search_trace.hpp"
@@ -250,6 +252,24 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   const bool restartable = !settings.paper_defaults && !settings.deterministic && n > 1;
   RootRestarts restarts(*planners[0], root_setup, restartable ? settings.restart_unit_iterations : 0);
 
+  // The prioritized chain a stalled parallel root hands half its quanta to (not in the paper's
+  // mode; not in deterministic rounds, whose merge knows only the tree's nodes).
+  // Built by the first worker that needs it (its trees book memory), read by all after that.
+  const bool fallback_applies = !settings.paper_defaults && !settings.deterministic &&
+                                settings.fallback_after_iterations > 0 && PrioritizedFallback::applies(tree);
+  std::unique_ptr<PrioritizedFallback> fallback_owner;
+  std::atomic<PrioritizedFallback*> fallback_ptr{nullptr};
+  std::once_flag fallback_built;
+  auto fallbackFor = [&](const NodePlanner& root) -> PrioritizedFallback* {
+    if (!fallback_applies || root.solved() || root.iterations() < settings.fallback_after_iterations) return nullptr;
+    if (PrioritizedFallback* f = fallback_ptr.load(std::memory_order_acquire)) return f;
+    std::call_once(fallback_built, [&] {
+      fallback_owner = std::make_unique<PrioritizedFallback>(problem, tree, planners, root_setup, settings, resolved);
+      fallback_ptr.store(fallback_owner.get(), std::memory_order_release);
+    });
+    return fallback_ptr.load(std::memory_order_acquire);
+  };
+
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
   scheduler::Scheduler sched(items, resolved.selector);
@@ -309,6 +329,12 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
     sectionSearch(id, rng, w.ctx);
     NodePlanner& planner = planner_of(id);
+    PrioritizedFallback* fallback = id == 0 ? fallbackFor(planner) : nullptr;
+    if (fallback && fallback->takeQuantum(planner.iterations())) {
+      fallback->quantum(rng, w.ctx, w.scratch, stop);
+      if (trace) trace->quantumDone(id);
+      return;
+    }
     if (id != 0 || !planner.solved()) {
       const WorkerState::Counters before = w.counters();
       const auto started_at = Clock::now();
@@ -350,7 +376,17 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       result.search_trees.push_back(keepSearchTree(planner_of(i).store(), i, settings.keep_search_tree_vertices));
   }
   result.root_restarts = restarts.restarts();
-  const NodePlanner& root = restarts.best();
+  const PrioritizedFallback* fallback = fallback_owner.get();
+  if (fallback) {
+    result.fallback_nodes = fallback->stats();
+    for (const NodeStats& s : result.fallback_nodes) {
+      result.iterations += s.iterations;
+      result.vertices += s.vertices;
+    }
+    result.tree_bytes += fallback->treeBytes();
+  }
+  const NodePlanner& root = !restarts.best().solved() && fallback && fallback->solved() ? fallback->root() : restarts.best();
+  result.solved_by_fallback = fallback && &root == &fallback->root();
   if (trace) trace->finish(root.solved() ? "solved" : "unsolved");
   if (root.solved()) {
     result.status = Status::Exact;

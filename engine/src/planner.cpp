@@ -97,6 +97,11 @@ detail::ResolvedSettings resolve(const Problem& problem, const PlannerSettings& 
   r.margin_scale = result.margin_scale;
   result.range = r.range;
   result.goal_bias = r.goal_bias;
+  auto source = [](bool caller, bool scenario) {
+    return caller ? SettingSource::Caller : scenario ? SettingSource::Scenario : SettingSource::Default;
+  };
+  result.range_source = source(settings.range.has_value(), scenario.range.has_value());
+  result.goal_bias_source = source(settings.goal_bias.has_value(), scenario.goal_bias.has_value());
   result.goal_mode = r.goal_mode;
   result.selector = r.selector;
   result.section_search = r.section_search;

@@ -68,6 +68,14 @@ const char* toString(PlannerKind planner) { return nameIn(kPlanners, planner); }
 const char* toString(TreeChoice tree) { return nameIn(kTrees, tree); }
 const char* toString(GoalMode mode) { return nameIn(kGoalModes, mode); }
 const char* toString(scheduler::Selector selector) { return nameIn(kSelectors, selector); }
+const char* toString(SettingSource source) {
+  switch (source) {
+    case SettingSource::Caller: return "caller";
+    case SettingSource::Scenario: return "scenario";
+    case SettingSource::Default: break;
+  }
+  return "default";
+}
 
 std::optional<PlannerKind> parsePlanner(const std::string& name) { return parseIn(kPlanners, name); }
 

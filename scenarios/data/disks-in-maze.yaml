@@ -93,6 +93,8 @@ problem:
     type: joint
     config: [3.0, -11.0, -11.0, -2.0]    # exact goal: the two swap places
 
+# No range here: the original's 0.1 made `fibtree solve` 0/4 in 20 s (seeds 1-4, one thread,
+# 2026-12-15) where the default (0.2 x the extent, 4.8) solved 4/4 in 0.9-2.5 s with this goal bias.
 planner_settings:
-  RRT: {range: 0.1, goal_bias: 0.1}
-  FibrationRrt: {range: 0.1, goal_bias: 0.1}
+  RRT: {goal_bias: 0.1}
+  FibrationRrt: {goal_bias: 0.1}

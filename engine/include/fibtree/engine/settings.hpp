@@ -126,6 +126,15 @@ struct PlannerSettings {
   // run built: per tree node, up to this many of its search tree's vertices, spread evenly over
   // insertion order, are copied into Result::search_trees when the solve ends. 0: none.
   std::size_t keep_search_tree_vertices = 0;
+
+  // Prioritized fallback chain (issue 13; docs/DESIGN.md "Search tails"): a parallel root that
+  // has not solved after this many of its own iterations hands every other quantum it gets to a
+  // chain of sequential fibrations over its children (sharing their trees); the first root to
+  // solve ends the solve. 0: never. Not in the paper's mode, not in deterministic rounds.
+  std::uint64_t fallback_after_iterations = 4000;
+  /// Chain nodes draw the robot they add from its decomposition node's tree and paths with this
+  /// probability, else uniformly (which keeps the chain probabilistically complete).
+  double fallback_fiber_hint = 0.5;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
@@ -136,6 +145,10 @@ inline constexpr GoalMode kGoalMode = GoalMode::TopDown;
 inline constexpr scheduler::Selector kSelector = scheduler::Selector::Exponential;
 inline constexpr bool kSectionSearch = true;
 }  // namespace defaults
+
+/// Where a resolved optional setting came from: the caller, the scenario's planner_settings, or
+/// the default.
+enum class SettingSource { Default, Scenario, Caller };
 
 struct NodeStats {
   std::string name;
@@ -186,6 +199,13 @@ struct Result {
   double path_length = 0.0;      ///< the returned path
   double simplify_time_s = 0.0;
   int root_restarts = 0;  ///< Fibration-RRT: how often a stalled root was restarted
+  /// Where range and goal_bias came from (issue 13: solve and bench say which settings ran).
+  SettingSource range_source = SettingSource::Default;
+  SettingSource goal_bias_source = SettingSource::Default;
+  /// Fibration-RRT: the prioritized fallback chain's root solved (the path is its), and the
+  /// chain's own nodes, root first (empty when the chain never ran).
+  bool solved_by_fallback = false;
+  std::vector<NodeStats> fallback_nodes;
   std::vector<std::vector<double>> raw_path;  ///< the planner's path when it was shortened, else empty
   std::vector<SearchTree> search_trees;  ///< see PlannerSettings::keep_search_tree_vertices
 
@@ -198,6 +218,7 @@ const char* toString(PlannerKind planner);
 const char* toString(TreeChoice tree);
 const char* toString(GoalMode mode);
 const char* toString(scheduler::Selector selector);
+const char* toString(SettingSource source);  ///< "default", "scenario", "caller"
 /// Parses "fibration-rrt", "rrt", "ompl-rrt", ... (plannerNames()); std::nullopt for anything else.
 std::optional<PlannerKind> parsePlanner(const std::string& name);
 std::vector<std::string> plannerNames();
