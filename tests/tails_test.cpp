@@ -135,7 +135,7 @@ TEST(PrioritizedFallback, TwoFreeRunningThreadsShareTheLeavesWithTheChain) {
   engine::PlannerSettings s = oneThread(fibtree::testing::testSeed(7));
   s.threads = 2;
   s.time_limit_s = 4;
-  s.fallback_after_iterations = 50;
+  s.fallback_after_iterations = 1;  // the chain starts after the root's first quantum
   s.simplify = false;
   const engine::Result r = engine::solve(problem, s);
   ASSERT_FALSE(r.fallback_nodes.empty()) << engine::toString(r.status);
