@@ -92,7 +92,9 @@ TEST_F(BenchTest, WritesLogCsvAndSuccessGraph) {
     EXPECT_EQ(rows[i].scenario, "disks-in-crossing");
     EXPECT_EQ(rows[i].solved(), rows[i].status == "exact" && rows[i].path_correct) << rows[i].message;
     // Shortcutting only ever shortens; the raw length is the planner's own path.
-    if (rows[i].solved()) EXPECT_LE(rows[i].path_length, rows[i].raw_path_length);
+    if (rows[i].solved()) {
+      EXPECT_LE(rows[i].path_length, rows[i].raw_path_length);
+    }
   }
   EXPECT_TRUE(fs::exists(out / "summary.txt"));
 

@@ -512,7 +512,8 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
     const Reader r(root.file(), it->second, "projections." + key);
     if (!it->second.IsMap()) r.fail("", "expected a map");
     const std::string type = r.text("name");
-    Edge e{r.field(""), "", {}};
+    Edge e;
+    e.field = r.field("");
     e.field.pop_back();  // drop the trailing '.'
     if (type == "ProjectionMultiRobot") {
       e.parent = r.text("parent");
