@@ -4,7 +4,8 @@
 # install:      cmake --install fibtree into WORK_DIR/prefix, find_package from there; the consumer
 #               is installed next to it and must read the installed catalogue.
 # build-tree:   find_package with fibtree_DIR = fibtree's build tree.
-# subdirectory: add_subdirectory(fibtree) in the consumer.
+# subdirectory: add_subdirectory(fibtree) in the consumer, as shared libraries (BUILD_SHARED_LIBS=ON):
+#               the two package modes cover the static libraries.
 foreach(var MODE FIBTREE_SOURCE_DIR FIBTREE_BINARY_DIR WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "run_consumer.cmake: -D${var}=... is required")
@@ -39,7 +40,7 @@ if(MODE STREQUAL "install")
 elseif(MODE STREQUAL "build-tree")
   list(APPEND args -Dfibtree_DIR=${FIBTREE_BINARY_DIR})
 elseif(MODE STREQUAL "subdirectory")
-  list(APPEND args -DFIBTREE_SOURCE=${FIBTREE_SOURCE_DIR})
+  list(APPEND args -DFIBTREE_SOURCE=${FIBTREE_SOURCE_DIR} -DBUILD_SHARED_LIBS=ON)
   # The same code generation as the enclosing build, so that a compiler cache can serve it.
   if(PIC)
     list(APPEND args -DCMAKE_POSITION_INDEPENDENT_CODE=ON)
@@ -63,5 +64,11 @@ if(MODE STREQUAL "install")
   run(${prefix}/bin/fibtree solve disks-in-crossing --seed 1 --threads 2 --output ${WORK_DIR}/result.json)
   run(${prefix}/bin/fibtree_consumer ${installed_catalogue})
 else()
+  if(MODE STREQUAL "subdirectory")
+    file(GLOB_RECURSE shared_libraries ${WORK_DIR}/build/fibtree/*libfibtree_engine.so)
+    if(NOT shared_libraries)
+      message(FATAL_ERROR "BUILD_SHARED_LIBS=ON did not build fibtree's engine as a shared library")
+    endif()
+  endif()
   run(${WORK_DIR}/build/fibtree_consumer ${FIBTREE_SOURCE_DIR}/scenarios/data)
 endif()
