@@ -490,8 +490,15 @@ TEST_F(BenchTest, ShardsPartitionTheRunsAndMergeToTheUnshardedTable) {
   // table's solved and interval columns) cannot depend on timing.
   for (std::size_t j = 0; j < whole.size(); ++j) EXPECT_EQ(merged[j].solved(), whole[j].solved()) << "run " << j;
   // With the times set aside, the merged table is the unsharded one, character for character.
+  // dRRT's roadmaps grow for a wall-clock time (0.15 s here), so its path lengths depend on
+  // timing as its times do: they are set aside with them. Every other planner here is seeded and
+  // attempt-bounded, so its lengths must match to the digit.
   auto untimed = [](std::vector<cli::RunRow> rows) {
-    for (auto& r : rows) r.time_s = 0.0;
+    for (auto& r : rows) {
+      r.time_s = 0.0;
+      if (r.planner.rfind("drrt", 0) == 0 || r.planner.find("-> drrt") != std::string::npos)
+        r.path_length = r.raw_path_length = 0.0;
+    }
     return rows;
   };
   EXPECT_EQ(cli::summaryTable(untimed(merged)), cli::summaryTable(untimed(whole)));
