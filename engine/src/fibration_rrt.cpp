@@ -260,15 +260,6 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   std::unique_ptr<PrioritizedFallback> fallback_owner;
   std::atomic<PrioritizedFallback*> fallback_ptr{nullptr};
   std::once_flag fallback_built;
-  auto fallbackFor = [&](const NodePlanner& root) -> PrioritizedFallback* {
-    if (!fallback_applies || root.solved() || root.iterations() < settings.fallback_after_iterations) return nullptr;
-    if (PrioritizedFallback* f = fallback_ptr.load(std::memory_order_acquire)) return f;
-    std::call_once(fallback_built, [&] {
-      fallback_owner = std::make_unique<PrioritizedFallback>(problem, tree, planners, root_setup, settings, resolved);
-      fallback_ptr.store(fallback_owner.get(), std::memory_order_release);
-    });
-    return fallback_ptr.load(std::memory_order_acquire);
-  };
 
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
@@ -297,6 +288,15 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     }
   }
   const auto t0 = Clock::now();
+  auto fallbackFor = [&](const NodePlanner& root) -> PrioritizedFallback* {
+    if (!fallback_applies || root.solved() || root.iterations() < settings.fallback_after_iterations) return nullptr;
+    if (PrioritizedFallback* f = fallback_ptr.load(std::memory_order_acquire)) return f;
+    std::call_once(fallback_built, [&] {
+      fallback_owner = std::make_unique<PrioritizedFallback>(problem, tree, planners, root_setup, settings, resolved, t0);
+      fallback_ptr.store(fallback_owner.get(), std::memory_order_release);
+    });
+    return fallback_ptr.load(std::memory_order_acquire);
+  };
   auto planner_of = [&](int id) -> NodePlanner& { return id == 0 ? restarts.current() : *planners[id]; };
   // `by`: the planner a quantum ran on (a retired root may still solve in its last quantum).
   auto noteSolvedBy = [&](int id, const NodePlanner& by) {

@@ -57,7 +57,7 @@ NodePlanner::~NodePlanner() {
   for (std::size_t i = 0; i < n; ++i) delete paths_[i].load();
 }
 
-PathSnapshot* NodePlanner::snapshotTo(VertexId goal_vertex) const {
+PathSnapshot* NodePlanner::snapshotTo(VertexId goal_vertex, const scheduler::StopToken* stop) const {
   auto* snapshot = new PathSnapshot;
   snapshot->states = pathTo(goal_vertex);
   if (setup_.shortcut_published && snapshot->states.size() > 2) {
@@ -66,7 +66,7 @@ PathSnapshot* NodePlanner::snapshotTo(VertexId goal_vertex) const {
     shortcut.max_failures = 60;
     shortcut.max_attempts = 600;
     shortcut.seed = spaces::streamSeed(setup_.shortcut_seed, path_count_.load(std::memory_order_relaxed));
-    snapshot->states = shortcutPath(*setup_.motion, std::move(snapshot->states), shortcut).path;
+    snapshot->states = shortcutPath(*setup_.motion, std::move(snapshot->states), shortcut, stop).path;
   }
   snapshot->cumulative.push_back(0.0);
   for (std::size_t i = 1; i < snapshot->states.size(); ++i)
@@ -75,13 +75,13 @@ PathSnapshot* NodePlanner::snapshotTo(VertexId goal_vertex) const {
   return snapshot;
 }
 
-void NodePlanner::publishSolution(VertexId goal_vertex) {
+void NodePlanner::publishSolution(VertexId goal_vertex, const scheduler::StopToken* stop) {
   VertexId none = kNoVertex;
   if (!goal_vertex_.compare_exchange_strong(none, goal_vertex, std::memory_order_acq_rel)) return;
   // Only the thread that won the race builds and publishes the snapshot; it is path 0.
   while (publishing_.exchange(true, std::memory_order_acquire)) {
   }
-  const PathSnapshot* snapshot = snapshotTo(goal_vertex);
+  const PathSnapshot* snapshot = snapshotTo(goal_vertex, stop);
   paths_[0].store(snapshot, std::memory_order_release);
   path_count_.store(1, std::memory_order_release);
   next_alternative_at_.store(static_cast<std::size_t>(static_cast<double>(store_.size()) * setup_.alternative_growth) + 1,
@@ -90,14 +90,14 @@ void NodePlanner::publishSolution(VertexId goal_vertex) {
   publishing_.store(false, std::memory_order_release);
 }
 
-void NodePlanner::maybePublishAlternative(VertexId goal_vertex) {
+void NodePlanner::maybePublishAlternative(VertexId goal_vertex, const scheduler::StopToken* stop) {
   if (!setup_.publish_alternatives || !solved()) return;
   const std::size_t size = store_.size();
   if (size < next_alternative_at_.load(std::memory_order_relaxed)) return;
   if (publishing_.exchange(true, std::memory_order_acquire)) return;  // another thread publishes
   const std::size_t count = path_count_.load(std::memory_order_relaxed);
   if (count >= 1 && count < kMaxPaths && size >= next_alternative_at_.load(std::memory_order_relaxed)) {
-    paths_[count].store(snapshotTo(goal_vertex), std::memory_order_release);
+    paths_[count].store(snapshotTo(goal_vertex, stop), std::memory_order_release);
     path_count_.store(count + 1, std::memory_order_release);
     next_alternative_at_.store(static_cast<std::size_t>(static_cast<double>(size) * setup_.alternative_growth) + 1,
                                std::memory_order_relaxed);
@@ -155,9 +155,9 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
         index_.update();
         if ((!solved() || setup_.publish_alternatives) && setup_.goal->satisfied(q)) {
           if (solved()) {
-            maybePublishAlternative(last);
+            maybePublishAlternative(last, &stop);
           } else {
-            publishSolution(last);
+            publishSolution(last, &stop);
             halt = setup_.stop_when_solved;
             break;
           }
@@ -188,9 +188,9 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
     index_.update();
     if (setup_.goal->satisfied(target)) {
       if (solved()) {
-        maybePublishAlternative(id);
+        maybePublishAlternative(id, &stop);
       } else {
-        publishSolution(id);
+        publishSolution(id, &stop);
         if (setup_.stop_when_solved) {
           ++done;
           break;
@@ -290,9 +290,9 @@ void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
     buffer.merged_ids.push_back(id);
     if (setup_.goal->satisfied(state)) {
       if (solved()) {
-        maybePublishAlternative(id);
+        maybePublishAlternative(id, &stop);
       } else {
-        publishSolution(id);
+        publishSolution(id, &stop);
         if (setup_.stop_when_solved) return;
       }
     }
@@ -321,7 +321,7 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
           // The valid part of a segment into the goal region may end inside it (the paper's code
           // never looked, and such a root could sit in its goal region unsolved for minutes).
           if (setup_.goal_check_partial && setup_.goal->satisfied(partial.data())) {
-            publishSolution(id);
+            publishSolution(id, stop);
             if (reached_goal) *reached_goal = true;
           }
         } else {
@@ -341,7 +341,7 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
     last = id;
     ++added;
     if (setup_.goal->satisfied(q.data())) {
-      publishSolution(id);
+      publishSolution(id, stop);
       if (reached_goal) *reached_goal = true;
       break;
     }

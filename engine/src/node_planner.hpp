@@ -247,12 +247,13 @@ class NodePlanner {
   /// Goal sample with probability goal_bias, else the node's sampler (uniform at a leaf).
   /// False when the sampler rejected (no sample this iteration).
   bool drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const;
-  void publishSolution(VertexId goal_vertex);
+  /// `stop` (may be null) also ends the shortcutting of the published path.
+  void publishSolution(VertexId goal_vertex, const scheduler::StopToken* stop = nullptr);
   /// Copies every move block but `moving` from the nearest vertex into the sample.
   void keepAllBlocksBut(std::size_t moving, const double* near_state, double* sample) const;
   /// A later vertex in the goal region of a solved node: publishes its path when due.
-  void maybePublishAlternative(VertexId goal_vertex);
-  PathSnapshot* snapshotTo(VertexId goal_vertex) const;
+  void maybePublishAlternative(VertexId goal_vertex, const scheduler::StopToken* stop);
+  PathSnapshot* snapshotTo(VertexId goal_vertex, const scheduler::StopToken* stop) const;
   std::vector<std::vector<double>> pathTo(VertexId v) const;
   /// Books one more vertex against the budget (true when there is none).
   bool chargeVertex() { return !setup_.budget || setup_.budget->charge(bytes_per_vertex_); }

@@ -55,9 +55,9 @@ bool PrioritizedFallback::applies(const FibrationTree& tree) {
 PrioritizedFallback::PrioritizedFallback(const Problem& problem, const FibrationTree& tree,
                                          const std::vector<std::unique_ptr<NodePlanner>>& planners,
                                          const NodeSetup& root_setup, const PlannerSettings& settings,
-                                         const ResolvedSettings& resolved)
+                                         const ResolvedSettings& resolved, std::chrono::steady_clock::time_point t0)
     : settings_(settings), after_iterations_(settings.fallback_after_iterations),
-      section_search_(resolved.section_search), t0_(std::chrono::steady_clock::now()) {
+      section_search_(resolved.section_search), t0_(t0) {
   const std::vector<int>& kids = tree.node(0).children;
   const int k = static_cast<int>(kids.size());
   // Chain node j holds children 0..k-1-j; its root the root's own robots (the same state layout).

@@ -36,10 +36,12 @@ class PrioritizedFallback {
   /// whose children together cover every root coordinate.
   static bool applies(const FibrationTree& tree);
 
-  /// `planners` are the decomposition's (index = tree node); `root_setup` the root's setup.
+  /// `planners` are the decomposition's (index = tree node); `root_setup` the root's setup;
+  /// `t0` the solve's start (the chain nodes' first-solution times count from it).
   PrioritizedFallback(const Problem& problem, const FibrationTree& tree,
                       const std::vector<std::unique_ptr<NodePlanner>>& planners, const NodeSetup& root_setup,
-                      const PlannerSettings& settings, const ResolvedSettings& resolved);
+                      const PlannerSettings& settings, const ResolvedSettings& resolved,
+                      std::chrono::steady_clock::time_point t0);
 
   /// True when the root's quantum should go to the chain (the root ran `root_iterations` so far).
   /// Every other call once the root has spent the threshold: the root keeps half its share.
