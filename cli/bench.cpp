@@ -555,6 +555,8 @@ std::string limitsNote(const BenchOptions& o, std::size_t jobs, std::size_t mine
   if (o.time_scale != 1.0)
     s << "Time limits scaled by " << fmt(o.time_scale, 6) << " (every limit, dRRT roadmap times alike): a "
       << "600 s limit of the campaign is " << fmt(600.0 * o.time_scale, 4) << " s here.\n";
+  if (o.campaign_runs && !o.campaigns.empty())
+    s << "Campaign run counts replaced by " << *o.campaign_runs << " runs per planner (--runs).\n";
   if (o.shard_count > 1)
     s << "Shard " << o.shard_index << "/" << o.shard_count << ": " << mine << " of " << jobs
       << " runs (those whose index is " << (o.shard_index - 1) << " modulo " << o.shard_count << ").\n";
@@ -686,7 +688,7 @@ int runBench(const BenchOptions& options) {
             choice.label = p.authors + " -> " + choice.label;
             e.planners.push_back(std::move(choice));
           }
-        e.runs = ce.runs;
+        e.runs = options.campaign_runs.value_or(ce.runs);
         e.time_limit_s = ce.time_limit_s * options.time_scale;
         entries.push_back(std::move(e));
       }

@@ -5,6 +5,7 @@
 // into the same summary and graphs.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct BenchOptions {
   std::vector<std::string> campaigns;
   /// Every time limit (and dRRT's roadmap times) multiplied by this, for a quick pass; said in the output.
   double time_scale = 1.0;
+  /// When set, replaces every campaign entry's run_count (`--runs` given with `--campaign`).
+  std::optional<int> campaign_runs;
   /// This process runs the runs whose index in the whole run list is shard_index - 1 modulo shard_count.
   int shard_index = 1, shard_count = 1;
   /// Called in each run's child process before the planner starts (instrumentation, tests).

@@ -392,7 +392,7 @@ int main(int argc, char** argv) {
       ->check(numberAtLeast(0, false));
   bench_cmd->add_option("--shard", bench_shard, "Run slice I of N of the run list (I/N, 1 <= I <= N)");
   bench_cmd->add_option("--planners", bench_planners, "Comma-separated planner[:tree] (default fibration-rrt,rrt,ompl-rrt)");
-  bench_cmd->add_option("--runs", bench.runs, "Runs per planner and scenario")->check(numberAtLeast(0, false));
+  bench_cmd->add_option("--runs", bench.runs, "Runs per planner and scenario (with --campaign: replaces each entry's run_count)")->check(numberAtLeast(0, false));
   bench_cmd->add_option("--time-limit", bench.time_limit_s, "Time budget per run in seconds")->check(numberAtLeast(0, true));
   bench_cmd->add_option("--threads", bench_threads, "Comma-separated thread counts (default 1)");
   bench_cmd->add_option("--seed", bench.seed, "Seed of the first run");
@@ -462,6 +462,7 @@ int main(int argc, char** argv) {
           }
         }
       }
+      if (bench_cmd->count("--runs") > 0) bench.campaign_runs = bench.runs;
       if (!bench_shard.empty()) {
         std::string error;
         if (!cli::parseShard(bench_shard, bench, error)) return badInput(error);
