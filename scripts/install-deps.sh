@@ -11,6 +11,8 @@ packages=(
   libboost-program-options-dev
   # Python module (python/): pybind11 and the system interpreter's numpy and pytest
   pybind11-dev python3-dev python3-numpy python3-pytest
+  # URDF errors: urdfdom's console_bridge messages are captured into fibtree's line (issue 12)
+  libconsole-bridge-dev
   # fibtree view: three.js r111 inlined into the pages; headless Chromium for the browser test
   libjs-three chromium-headless-shell
 )

@@ -58,6 +58,12 @@ target_compile_definitions(view_browser_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_
                            FIBTREE_THREE_JS="${FIBTREE_THREE_DIR}/three.min.js")
 add_dependencies(view_browser_test fibtree)
 
+# Issue 12: the front-end's SE3Robot and MobileCarDisk classes (scenario files, planning, the CLI).
+fibtree_test(robot_classes_test robot_classes_test.cpp)
+target_include_directories(robot_classes_test PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
+target_compile_definitions(robot_classes_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
+add_dependencies(robot_classes_test fibtree)
+
 # Fibration-RRT as an OMPL planner (engine/include/fibtree/engine/ompl_planner.hpp).
 fibtree_test(ompl_planner_test ompl_planner_test.cpp)
 target_include_directories(ompl_planner_test PRIVATE ${OMPL_INCLUDE_DIRS})

@@ -500,6 +500,19 @@ TEST_F(BenchTest, ShardsPartitionTheRunsAndMergeToTheUnshardedTable) {
   EXPECT_EQ(cli::runGraph(g), 2);
 }
 
+TEST_F(BenchTest, RunsReplacesTheCampaignsRunCounts) {
+  cli::BenchOptions o = smallBench(dir_ / "out");
+  o.scenarios.clear();
+  o.campaigns = {kTinyCampaign.string()};
+  o.time_scale = 0.25;
+  o.campaign_runs = 1;  // the file says 3 and 2
+  ASSERT_EQ(cli::runBench(o), 0);
+  const auto rows = cli::readRuns((dir_ / "out" / "runs.csv").string());
+  ASSERT_EQ(rows.size(), 3u + 1u);  // 3 planners x 1 run, then dRRT x 1
+  for (const auto& r : rows) EXPECT_EQ(r.run, 0);
+  EXPECT_NE(readFile(dir_ / "out" / "summary.txt").find("1 runs per planner"), std::string::npos);
+}
+
 TEST(BenchCampaign, ReadsEveryBenchmarkFileOfTheAuthors) {
   // FIBTREE_REFERENCE_DIR in the environment points at the data where ../shared is not beside the sources.
   const char* env = std::getenv("FIBTREE_REFERENCE_DIR");

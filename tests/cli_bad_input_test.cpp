@@ -321,6 +321,79 @@ problem:)");
   expectBadInput("solve " + f, "projections.Drop.connection", "Projection_SE2RN_R2 needs a parent robot on R2 x SO2");
 }
 
+// Primitives with a size <= 0 or not finite are bad input in a URDF as in a scenario, for robots
+// and for obstacles alike.
+TEST_F(BadUrdf, PrimitivesOfSizeZeroNegativeOrNotFinite) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"(<box size="0.4 -0.4 0.2"/>)", "box size y must be > 0"},
+      {R"(<box size="0 0.4 0.2"/>)", "box size x must be > 0"},
+      // urdfdom refuses these itself; its reason is in the line.
+      {R"(<box size="0.4 0.4 nan"/>)", "urdfdom: Unable to parse component [nan]"},
+      {R"(<cylinder radius="-0.25" length="0.1"/>)", "cylinder radius must be > 0"},
+      {R"(<cylinder radius="0.25" length="inf"/>)", "urdfdom: length [inf] is not a valid float"},
+      {R"(<sphere radius="-1"/>)", "sphere radius must be > 0"},
+  };
+  int k = 0;
+  for (const auto& [geometry, message] : cases) {
+    SCOPED_TRACE(geometry);
+    const std::string name = "primitive_" + std::to_string(k++) + ".urdf";
+    urdf(name, geometry);
+    expectBadInput("solve " + scenario(name), "robots.A.urdf_filename", message);
+    const bool urdfdoms = std::string(message).rfind("urdfdom", 0) == 0;
+    expectBadInput("solve " + scenario(name), urdfdoms ? "Link [body]" : "link 'body'");
+  }
+  urdf("negative_obstacle.urdf", R"(<box size="1 1 -1"/>)");
+  const std::string obstacle = replace(kUrdfProbe, "Post: {type: box, position: [0, 0, 0], size: [1, 1, 1]}",
+                                       "Post: {type: urdf, filename: negative_obstacle.urdf}");
+  urdf("probe_base.urdf");
+  expectBadInput("solve " + scenario("probe_base.urdf", obstacle), "obstacles.Post.filename", "box size z must be > 0");
+}
+
+// A mesh scaled out of all proportion: its vertices lie beyond the bound fibtree states (FCL's fit
+// would print Eigen warnings and build a box of infinities), as do origins that far out.
+TEST_F(BadUrdf, GeometryBeyondTheStatedBound) {
+  writeAux("meshes/cube.stl", "solid c\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+                              "   vertex 0 1 0\n  endloop\n endfacet\nendsolid c\n");
+  urdf("huge_mesh.urdf", R"(<mesh filename="meshes/cube.stl" scale="1e300 1e300 1e300"/>)");
+  CliRun run = runCli("solve " + scenario("huge_mesh.urdf"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("robots.A.urdf_filename"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("beyond the 1000000"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("Eigen"), std::string::npos) << run.output;
+  EXPECT_LE(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  urdf("zero_scale.urdf", R"(<mesh filename="meshes/cube.stl" scale="0 1 1"/>)");
+  expectBadInput("solve " + scenario("zero_scale.urdf"), "robots.A.urdf_filename", "mesh scale must be finite and nonzero");
+  std::string far = replace(kUrdfBase, "<collision><geometry>", R"(<collision><origin xyz="0 0 1e200"/><geometry>)");
+  writeAux("far_origin.urdf", replace(replace(far, "GEOMETRY", R"(<sphere radius="0.2"/>)"), "JOINT_TYPE", "continuous"));
+  expectBadInput("solve " + scenario("far_origin.urdf"), "robots.A.urdf_filename", "origin xyz must be finite and within");
+  std::string far_joint = replace(kUrdfBase, R"(<joint name="yaw" type="JOINT_TYPE">)",
+                                  R"(<joint name="yaw" type="JOINT_TYPE"><origin xyz="1e12 0 0"/>)");
+  writeAux("far_joint.urdf", replace(replace(far_joint, "GEOMETRY", R"(<sphere radius="0.2"/>)"), "JOINT_TYPE", "continuous"));
+  expectBadInput("solve " + scenario("far_joint.urdf"), "robots.A.urdf_filename", "joint 'yaw': origin xyz");
+  // Within the bound, the same mesh loads (a 1 km triangle 500 km out is odd but not wrong).
+  std::string big = replace(kUrdfBase, "<collision><geometry>", R"(<collision><origin xyz="5e5 0 0"/><geometry>)");
+  writeAux("big_mesh.urdf", replace(replace(big, "GEOMETRY", R"(<mesh filename="meshes/cube.stl" scale="1000 1000 0.001"/>)"),
+                                    "JOINT_TYPE", "continuous"));
+  urdf("probe_base.urdf");
+  const std::string far_obstacle = replace(kUrdfProbe, "Post: {type: box, position: [0, 0, 0], size: [1, 1, 1]}",
+                                           "Post: {type: urdf, filename: big_mesh.urdf}");
+  run = runCli("tree " + scenario("probe_base.urdf", far_obstacle));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+}
+
+// urdfdom's own console output (several lines of console_bridge) is silenced; its reason is in
+// fibtree's one line, and a file it half-reads (a collision element it dropped) is refused.
+TEST_F(BadUrdf, UrdfdomsReasonInOneLine) {
+  urdf("two_sizes.urdf", R"(<box size="1 1"/>)");
+  const std::string f = scenario("two_sizes.urdf");
+  expectBadInput("solve " + f, "robots.A.urdf_filename", "urdfdom: ");
+  expectBadInput("solve " + f, "3 expected");
+  writeAux("not_xml.urdf", "<robot name='x'><link name='a'></robot>");
+  expectBadInput("solve " + scenario("not_xml.urdf"), "robots.A.urdf_filename", "not a valid URDF (urdfdom: ");
+  const CliRun run = runCli("solve " + scenario("not_xml.urdf"));
+  EXPECT_EQ(run.output.find("at line"), std::string::npos) << run.output;  // console_bridge's trailer
+}
+
 TEST_F(BadInput, RenderWritesOneSvgPerFrameAndTheScene) {
   const std::string scenario = write(kValid);
   const std::string result = writeAux("render-result.json", "");

@@ -343,6 +343,16 @@ RobotModel makeMobileCar() {
   return robot;
 }
 
+RobotModel makeMobileCarDisk() {
+  // car_disk.urdf: the robot frame at z = -0.2 (the replaced root origin), the y joint 0.05 above,
+  // the cylinder's centre 0.1 above that. Upright, so yaw leaves it unchanged.
+  RobotModel robot("MobileCarDisk", BaseJoint::Car, -0.2);
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+  offset.translation().z() = 0.05 + 0.1;
+  robot.addLink("disk", Shape::cylinder(0.2, 0.2), offset);
+  return robot;
+}
+
 RobotModel makeCubeRobot(const Eigen::Vector3d& size) {
   RobotModel robot("CubeRobot", BaseJoint::PlanarYaw);
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();

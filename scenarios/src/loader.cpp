@@ -192,6 +192,7 @@ struct UrdfClass {
   std::set<int> angles;
   std::map<int, std::pair<double, double>> bounds;
   bool yaml_limits = true;
+  bool rigid_body = false;  ///< SE3Robot: an SE(3) base (UrdfRobotOptions::rigid_body)
 };
 
 const std::vector<UrdfClass>& urdfClasses() {
@@ -205,6 +206,8 @@ const std::vector<UrdfClass>& urdfClasses() {
       // Task-space arms: the same chains; their TCP (kuka_arm_7_point) is what ProjectionTaskSpace maps to.
       {"KukaRobotTaskSpace", "robots/kuka_lwr/kuka_endeffector.urdf", 7, std::nullopt, {}, {}, true},
       {"MobileKukaRobotTaskSpace", "robots/kuka_lwr/kuka_endeffector_mobile.urdf", 10, -0.2, {2}, {}, true},
+      // A rigid body from the scenario's urdf_filename (no default file), on SE(3).
+      {"SE3Robot", nullptr, 6, std::nullopt, {}, {}, true, true},
   };
   return classes;
 }
@@ -231,13 +234,18 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
     for (double s : size)
       if (!(s > 0)) r.fail("size", "cube sizes must be > 0");
     model = std::make_shared<collision::RobotModel>(collision::makeCubeRobot(vec3(size)));
-  } else if (type == "MobileCar") {
-    model = std::make_shared<collision::RobotModel>(collision::makeMobileCar());
+  } else if (type == "MobileCar" || type == "MobileCarDisk") {
+    // The original's URDF limits (car.urdf +-5, car_disk.urdf +-1.5) unless the scenario gives some.
+    // Its YAML dispatch builds a MobileCar for MobileCarDisk; this is the disk car its class defines.
+    const bool disk = type == "MobileCarDisk";
+    model = std::make_shared<collision::RobotModel>(disk ? collision::makeMobileCarDisk() : collision::makeMobileCar());
+    default_lower.assign(2, disk ? -1.5 : -5.0);
+    default_upper.assign(2, disk ? 1.5 : 5.0);
   } else {
     const auto& classes = urdfClasses();
     const auto it = std::find_if(classes.begin(), classes.end(), [&](const UrdfClass& c) { return type == c.name; });
     if (it == classes.end()) {
-      std::string known = "DiskRobot, SphereRobot, CubeRobot, MobileCar, MultiRobot";
+      std::string known = "DiskRobot, SphereRobot, CubeRobot, MobileCar, MobileCarDisk, MultiRobot";
       for (const auto& c : classes) known += std::string(", ") + c.name;
       r.fail("name", "unknown robot type '" + type + "' (this build knows " + known + ")");
     }
@@ -246,6 +254,8 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
     options.dof = it->dof;
     options.angle_coordinates = it->angles;
     options.bounds = it->bounds;
+    options.rigid_body = it->rigid_body;
+    if (!it->file && !r.has("urdf_filename")) r.fail("urdf_filename", std::string("missing required field (") + it->name + " takes its geometry from a URDF)");
     if (it->root_z) options.root_translation = Eigen::Vector3d(0.0, 0.0, *it->root_z);
     if (r.has("translation")) options.root_translation = vec3(r.numbers("translation", 3));
     const std::string field = r.has("urdf_filename") ? "urdf_filename" : "name";

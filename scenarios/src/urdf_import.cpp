@@ -2,12 +2,16 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <cctype>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -76,12 +80,94 @@ void checkJointTypes(const std::string& text, const std::string& path) {
   }
 }
 
+// urdfdom says why it rejects a file through console_bridge, on the console, before fibtree's
+// one line. One handler, installed once for the process, hands each message to the thread that
+// is parsing (a thread-local sink), so the reason ends up in fibtree's line; messages from
+// elsewhere still go to the handler that was there before.
+class UrdfdomMessages final : public console_bridge::OutputHandler {
+ public:
+  struct Capture {
+    std::vector<std::string> errors;
+    Capture* previous;
+  };
+  static UrdfdomMessages& install() {
+    static UrdfdomMessages* handler = [] {
+      auto* h = new UrdfdomMessages(console_bridge::getOutputHandler());  // lives as long as console_bridge
+      console_bridge::useOutputHandler(h);
+      return h;
+    }();
+    return *handler;
+  }
+  static thread_local Capture* capture;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char* file, int line) override {
+    if (capture) {
+      if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+        std::string one = text;
+        for (char& c : one)
+          if (c == '\n' || c == '\r') c = ' ';
+        while (!one.empty() && one.back() == ' ') one.pop_back();
+        capture->errors.push_back(one);
+      }
+      return;  // warnings and notes about a file fibtree reads stay off the console
+    }
+    if (previous_) previous_->log(text, level, file, line);
+  }
+
+ private:
+  explicit UrdfdomMessages(console_bridge::OutputHandler* previous) : previous_(previous) {}
+  console_bridge::OutputHandler* previous_;
+};
+thread_local UrdfdomMessages::Capture* UrdfdomMessages::capture = nullptr;
+
 urdf::ModelInterfaceSharedPtr readUrdf(const std::string& path) {
   const std::string text = detail::readTextFile(path);
   checkJointTypes(text, path);
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
-  if (!model || !model->getRoot()) throw UrdfError(path + ": not a valid URDF");
+  UrdfdomMessages::install();
+  UrdfdomMessages::Capture capture{{}, UrdfdomMessages::capture};
+  UrdfdomMessages::capture = &capture;
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(text);
+  } catch (...) {
+    UrdfdomMessages::capture = capture.previous;
+    throw;
+  }
+  UrdfdomMessages::capture = capture.previous;
+  // urdfdom may log an error and still return a model without the element it could not read
+  // (a box with two sizes): that is a broken file too.
+  if (!capture.errors.empty() || !model || !model->getRoot()) {
+    std::string reason;
+    for (const auto& e : capture.errors) reason += (reason.empty() ? "" : "; ") + e;
+    throw UrdfError(path + ": not a valid URDF" + (reason.empty() ? std::string() : " (urdfdom: " + reason + ")"));
+  }
   return model;
+}
+
+// Geometry checks: sizes > 0 and finite, everything within kMaxGeometryCoordinate.
+void checkSize(double value, const std::string& where, const std::string& what) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw UrdfError(where + what + " must be > 0 and finite (got " + std::to_string(value) + ")");
+  if (value > 2.0 * kMaxGeometryCoordinate)
+    throw UrdfError(where + what + " exceeds " + std::to_string(2.0 * kMaxGeometryCoordinate) + " m");
+}
+
+void checkOrigin(const urdf::Pose& p, const std::string& where);
+
+// A joint's origin, checked like the geometry's (a joint 1e300 away puts its links there).
+Eigen::Isometry3d jointOrigin(const urdf::Joint& j, const std::string& where) {
+  checkOrigin(j.parent_to_joint_origin_transform, where + "joint '" + j.name + "': ");
+  return toIsometry(j.parent_to_joint_origin_transform);
+}
+
+void checkOrigin(const urdf::Pose& p, const std::string& where) {
+  const double xyz[3] = {p.position.x, p.position.y, p.position.z};
+  const double q[4] = {p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z};
+  for (double v : xyz)
+    if (!std::isfinite(v) || std::abs(v) > kMaxGeometryCoordinate)
+      throw UrdfError(where + "origin xyz must be finite and within " + std::to_string(kMaxGeometryCoordinate) + " m");
+  for (double v : q)
+    if (!std::isfinite(v)) throw UrdfError(where + "origin rpy must be finite");
 }
 
 // Meshes named by one URDF, each loaded once.
@@ -113,30 +199,44 @@ struct LinkShape {
   Eigen::Isometry3d origin;  ///< in the link frame
 };
 
-std::vector<LinkShape> collisionShapes(const urdf::Link& link, MeshCache& meshes) {
+std::vector<LinkShape> collisionShapes(const urdf::Link& link, MeshCache& meshes, const std::string& file) {
   std::vector<urdf::CollisionSharedPtr> elements = link.collision_array;
   if (elements.empty() && link.collision) elements.push_back(link.collision);
   std::vector<LinkShape> out;
+  const std::string where = file + ": link '" + link.name + "': collision ";
   for (const auto& c : elements) {
     if (!c || !c->geometry) continue;
+    checkOrigin(c->origin, where);
     const Eigen::Isometry3d at = toIsometry(c->origin);
     switch (c->geometry->type) {
       case urdf::Geometry::BOX: {
         const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+        checkSize(b.dim.x, where, "box size x");
+        checkSize(b.dim.y, where, "box size y");
+        checkSize(b.dim.z, where, "box size z");
         out.push_back({collision::Shape::box({b.dim.x, b.dim.y, b.dim.z}), at});
         break;
       }
       case urdf::Geometry::CYLINDER: {
         const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+        checkSize(cy.radius, where, "cylinder radius");
+        checkSize(cy.length, where, "cylinder length");
         out.push_back({collision::Shape::cylinder(cy.radius, cy.length), at});
         break;
       }
       case urdf::Geometry::SPHERE: {
         const auto& sp = static_cast<const urdf::Sphere&>(*c->geometry);
+        checkSize(sp.radius, where, "sphere radius");
         out.push_back({collision::Shape::sphere(sp.radius), at});
         break;
       }
-      case urdf::Geometry::MESH: out.push_back({meshes.get(static_cast<const urdf::Mesh&>(*c->geometry)), at}); break;
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(*c->geometry);
+        for (double k : {m.scale.x, m.scale.y, m.scale.z})
+          if (!std::isfinite(k) || k == 0.0) throw UrdfError(where + "mesh scale must be finite and nonzero");
+        out.push_back({meshes.get(m), at});
+        break;
+      }
     }
   }
   return out;
@@ -149,6 +249,49 @@ bool isAxis(const urdf::Vector3& a, double x, double y, double z) {
 }
 
 bool pureTranslation(const Eigen::Isometry3d& t) { return t.linear().isIdentity(1e-9); }
+
+bool turns(const urdf::Joint& j) { return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS; }
+
+// SE3Robot's base: the original's chain of empty links world -x-> -y-> -z-> -yaw-> -pitch-> -roll->
+// body, whose rotation is Rz(yaw) Ry(pitch) Rx(roll) (the SE(3) state's quaternion), or no movable
+// joint before the first body (a rigid body placed by the state). Anything in between is refused:
+// the state could not drive it as the original's configuration does.
+std::vector<urdf::JointConstSharedPtr> rigidBaseJoints(const urdf::ModelInterface& urdf,
+                                                       urdf::LinkConstSharedPtr& frame_link, const std::string& where) {
+  struct Step {
+    bool slide;
+    double x, y, z;
+    const char* role;
+  };
+  static constexpr Step kChain[6] = {{true, 1, 0, 0, "a prismatic joint along x"},
+                                     {true, 0, 1, 0, "a prismatic joint along y"},
+                                     {true, 0, 0, 1, "a prismatic joint along z"},
+                                     {false, 0, 0, 1, "a revolute joint about z (yaw)"},
+                                     {false, 0, 1, 0, "a revolute joint about y (pitch)"},
+                                     {false, 1, 0, 0, "a revolute joint about x (roll)"}};
+  std::vector<urdf::JointConstSharedPtr> joints;
+  urdf::LinkConstSharedPtr link = urdf.getRoot();
+  while (joints.size() < 6) {
+    const Step& step = kChain[joints.size()];
+    const bool chain_goes_on = !hasCollision(*link) && link->child_joints.size() == 1;
+    const urdf::JointConstSharedPtr j = chain_goes_on ? link->child_joints.front() : nullptr;
+    const bool fits = j && (step.slide ? j->type == urdf::Joint::PRISMATIC : turns(*j)) &&
+                      isAxis(j->axis, step.x, step.y, step.z);
+    if (!fits) {
+      if (joints.empty()) break;  // no chain at all: a rigid body on the SE(3) base
+      throw UrdfError(where + "SE3Robot: " + (j ? "joint '" + j->name + "'" : "the chain after joint '" + joints.back()->name + "'") +
+                      " should be " + step.role + " (SE3Robot takes the chain x, y, z, yaw, pitch, roll, or no movable joint before its body)");
+    }
+    // Pitch and roll turn after yaw: an offset there would move the body off the state's position.
+    if (joints.size() >= 4 && toIsometry(j->parent_to_joint_origin_transform).translation().norm() > 1e-12)
+      throw UrdfError(where + "joint '" + j->name + "': SE3Robot's pitch and roll joints may not have an offset");
+    joints.push_back(j);
+    link = urdf.getLink(j->child_link_name);
+    if (!link) throw UrdfError(where + "joint '" + j->name + "': child link missing");
+  }
+  frame_link = joints.empty() ? urdf.getRoot() : link;
+  return joints;
+}
 
 }  // namespace
 
@@ -164,8 +307,12 @@ collision::Shape loadMesh(const std::string& path, const Eigen::Vector3d& scale)
   std::vector<Eigen::Vector3i> triangles;
   collectMesh(scene, scene->mRootNode, aiMatrix4x4(), scale, vertices, triangles);
   if (triangles.empty()) throw UrdfError(path + ": the mesh has no triangles");
-  for (const auto& v : vertices)
+  for (const auto& v : vertices) {
     if (!v.allFinite()) throw UrdfError(path + ": the mesh has a non-finite vertex");
+    if (v.cwiseAbs().maxCoeff() > kMaxGeometryCoordinate)
+      throw UrdfError(path + ": a vertex lies " + std::to_string(v.cwiseAbs().maxCoeff()) + " m out (after the scale), beyond the " +
+                      std::to_string(kMaxGeometryCoordinate) + " m that fibtree accepts");
+  }
   return collision::Shape::mesh(std::move(vertices), std::move(triangles));
 }
 
@@ -179,7 +326,8 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
   using collision::BaseJoint;
   urdf::LinkConstSharedPtr frame_link = urdf->getRoot();
   std::vector<urdf::JointConstSharedPtr> base_joints;
-  while (static_cast<int>(base_joints.size()) < options.dof && !hasCollision(*frame_link) &&
+  if (options.rigid_body) base_joints = rigidBaseJoints(*urdf, frame_link, where);
+  while (!options.rigid_body && static_cast<int>(base_joints.size()) < options.dof && !hasCollision(*frame_link) &&
          frame_link->child_joints.size() == 1) {
     const urdf::JointConstSharedPtr j = frame_link->child_joints.front();
     const std::size_t n = base_joints.size();
@@ -197,12 +345,12 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
     frame_link = urdf->getLink(j->child_link_name);
     if (!frame_link) throw UrdfError(where + "joint '" + j->name + "': child link missing");
   }
-  if (base_joints.size() == 1) {  // one slide alone is no base: keep it in the chain
+  if (base_joints.size() == 1 && !options.rigid_body) {  // one slide alone is no base: keep it in the chain
     base_joints.clear();
     frame_link = urdf->getRoot();
   }
-  BaseJoint base = BaseJoint::Fixed;
-  switch (base_joints.size()) {
+  BaseJoint base = options.rigid_body ? BaseJoint::Rigid3 : BaseJoint::Fixed;
+  if (!options.rigid_body) switch (base_joints.size()) {
     case 2: base = BaseJoint::Planar; break;
     case 3: base = base_joints[2]->type == urdf::Joint::PRISMATIC ? BaseJoint::Spatial : BaseJoint::PlanarYaw; break;
     case 4: base = BaseJoint::SpatialYaw; break;
@@ -220,7 +368,7 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
     const auto& j = base_joints[k];
     const Eigen::Isometry3d origin = k == 0 && options.root_translation
                                          ? Eigen::Isometry3d(Eigen::Translation3d(*options.root_translation))
-                                         : toIsometry(j->parent_to_joint_origin_transform);
+                                         : jointOrigin(*j, where);
     if (!pureTranslation(origin))
       throw UrdfError(where + "joint '" + j->name + "': a base joint's origin may not rotate (unsupported)");
     base_offset += origin.translation();
@@ -234,10 +382,11 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
   auto model = std::make_shared<collision::RobotModel>(options.type_name, base, base_offset);
 
   // The chain below the robot frame, depth first: the order in which DART numbers the DoFs.
-  int dof_index = static_cast<int>(base_joints.size());
+  // An SE(3) base takes all of SE3Robot's coordinates: nothing below it is driven.
+  int dof_index = options.rigid_body ? options.dof : static_cast<int>(base_joints.size());
   bool any_geometry = false;
   auto attach = [&](const urdf::Link& link, int frame) {
-    for (auto& s : collisionShapes(link, meshes)) {
+    for (auto& s : collisionShapes(link, meshes, path)) {
       model->addLink(link.name, std::move(s.shape), s.origin, frame);
       any_geometry = true;
     }
@@ -255,7 +404,7 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
           base_joints.empty() && !implicit_root && link == urdf->getRoot() && j == link->child_joints.front();
       joint.origin = first_of_robot && options.root_translation
                          ? Eigen::Isometry3d(Eigen::Translation3d(*options.root_translation))
-                         : toIsometry(j->parent_to_joint_origin_transform);
+                         : jointOrigin(*j, where);
       joint.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
       switch (j->type) {
         case urdf::Joint::FIXED: joint.type = collision::Joint::Type::Fixed; break;
@@ -264,6 +413,8 @@ UrdfRobot loadUrdfRobot(const std::string& path, const UrdfRobotOptions& options
         case urdf::Joint::PRISMATIC: joint.type = collision::Joint::Type::Prismatic; break;
         default: throw UrdfError(where + "joint '" + j->name + "': floating and planar joints are not supported");
       }
+      if (joint.type != collision::Joint::Type::Fixed && options.rigid_body)
+        throw UrdfError(where + "joint '" + j->name + "': SE3Robot moves one rigid body; this joint is movable");
       if (joint.type != collision::Joint::Type::Fixed) {
         const int coordinate = dof_index++;
         joint.driven = coordinate < options.dof;
@@ -323,10 +474,10 @@ std::vector<PlacedShape> importUrdfCollision(const std::string& urdf_path) {
   std::vector<PlacedShape> shapes;
   // Walk the links from the root, composing joint origins (all joints at zero).
   auto visit = [&](auto&& self, const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& pose) -> void {
-    for (auto& s : collisionShapes(*link, meshes)) shapes.push_back({link->name, std::move(s.shape), pose * s.origin});
+    for (auto& s : collisionShapes(*link, meshes, urdf_path)) shapes.push_back({link->name, std::move(s.shape), pose * s.origin});
     for (const auto& joint : link->child_joints) {
       const urdf::LinkConstSharedPtr child = model->getLink(joint->child_link_name);
-      if (child) self(self, child, pose * toIsometry(joint->parent_to_joint_origin_transform));
+      if (child) self(self, child, pose * jointOrigin(*joint, urdf_path + ": "));
     }
   };
   visit(visit, model->getRoot(), Eigen::Isometry3d::Identity());

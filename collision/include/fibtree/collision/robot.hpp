@@ -136,6 +136,9 @@ RobotModel makeSphereRobot(double radius = 0.01);
 /// MobileCar: the original's car (chassis, front spoiler, four wheels; primitives), driving on
 /// Reeds-Shepp curves of turning radius 1; its frame sits 0.2 below the state's (x, y).
 RobotModel makeMobileCar();
+/// MobileCarDisk: the same Reeds-Shepp car with the body of the original's car_disk.urdf, a
+/// cylinder of radius 0.2 and height 0.2 (z in [-0.15, 0.05]).
+RobotModel makeMobileCarDisk();
 /// CubeRobot: an SE(2) box with its bottom at z = 0.
 RobotModel makeCubeRobot(const Eigen::Vector3d& size);
 

@@ -36,6 +36,11 @@ struct UrdfRobotOptions {
   std::set<int> angle_coordinates;
   /// Bounds that replace a joint's URDF limits, by state coordinate.
   std::map<int, std::pair<double, double>> bounds;
+  /// SE3Robot: the robot moves as a rigid body on an SE(3) base (x, y, z, quaternion). The URDF
+  /// either starts with prismatic x, y, z then revolute yaw (z), pitch (y), roll (x) joints (the
+  /// original's chain; its rotation is the quaternion's Rz Ry Rx, no joint limits on it) or has no
+  /// movable joint before its first body (then the scenario gives the translation bounds).
+  bool rigid_body = false;
 };
 
 struct UrdfRobot {
@@ -44,9 +49,16 @@ struct UrdfRobot {
   std::vector<double> lower, upper;
 };
 
+/// Geometry of a URDF (mesh vertices after the URDF's scale, primitive sizes, origins) must lie
+/// within this many metres of its frame: FCL's fits square and multiply coordinates, and a robot
+/// or obstacle this large is a unit or scale mistake.
+inline constexpr double kMaxGeometryCoordinate = 1e6;
+
 /// Reads a URDF robot. Throws UrdfError for a missing or unreadable file or mesh, an unknown or
-/// unsupported joint type, missing limits, fewer movable joints than `dof`, or no collision
-/// geometry at all.
+/// unsupported joint type, missing limits, fewer movable joints than `dof`, no collision
+/// geometry at all, a primitive with a size <= 0 or not finite, a mesh scale of zero, or geometry
+/// beyond kMaxGeometryCoordinate; a file urdfdom rejects carries urdfdom's reason (its console
+/// output is silenced).
 UrdfRobot loadUrdfRobot(const std::string& urdf_path, const UrdfRobotOptions& options);
 
 /// A triangle mesh (STL, OBJ, DAE, ... anything assimp reads), scaled per axis.
