@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -23,7 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path kReference = FIBTREE_REFERENCE_DIR;
+// The authors' data: FIBTREE_REFERENCE_DIR in the environment, else ../shared next to the source tree.
+const fs::path kReference = std::getenv("FIBTREE_REFERENCE_DIR") ? std::getenv("FIBTREE_REFERENCE_DIR") : FIBTREE_REFERENCE_DIR;
 
 fs::path scratchDir() {
   const fs::path dir = fs::temp_directory_path() / ("fibtree-robot-classes-" + std::to_string(::getpid()));
