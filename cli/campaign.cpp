@@ -55,8 +55,7 @@ std::string fibtreePlannerFor(const std::string& name) {
       throw std::invalid_argument("'" + name + "': the roadmap time after 'DiscreteRRT-' must be a number of seconds > 0");
     return "drrt:" + t;
   }
-  if (name == "RRTtask")
-    throw std::invalid_argument("'RRTtask' needs the task-space planner (task-rrt), which fibtree does not have yet");
+  if (name == "RRTtask") return "task-rrt";  // the fair mode (spec A.8.2); --task-rrt-mode authors for the original
   throw std::invalid_argument("unknown planner '" + name +
                               "' (known: RRT, EST, LBTRRT, FMT, FibrationRrt, FibrationRrt-Decomposition, "
                               "FibrationRrt-Prioritization, QRRT, DiscreteRRT-<seconds>, RRTtask)");

@@ -81,6 +81,9 @@ struct SolveOptions {
   bool no_alternative_paths = false, no_child_shortcuts = false;
   std::optional<double> block_moves;
   std::optional<std::uint64_t> restart_unit;
+  // Issue 11, task space.
+  bool joint_nearest = false;
+  std::string task_rrt_mode = "fair";
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -151,6 +154,11 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.shortcut_child_paths = !o.no_child_shortcuts;
   if (o.block_moves) settings.block_moves = *o.block_moves;
   if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
+  settings.tcp_nearest = !o.joint_nearest;
+  if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
+    return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
+  settings.task_rrt_mode = o.task_rrt_mode == "authors" ? engine::PlannerSettings::TaskRrtMode::Authors
+                                                        : engine::PlannerSettings::TaskRrtMode::Fair;
   // The solve ends early enough to write the result files within the budget as well.
   scheduler::StopToken stop;
   stop.setDeadline(call_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
@@ -298,7 +306,7 @@ int main(int argc, char** argv) {
   auto* solve_cmd = app.add_subcommand("solve", "Solve a scenario and report the result");
   solve_cmd->add_option("scenario", solve.scenario, "Built-in scenario name or YAML file")->required();
   solve_cmd->add_option("--planner", solve.planner,
-                        "fibration-rrt | rrt | ompl-rrt | ompl-prrt | ompl-est | ompl-fmt | ompl-lbtrrt | ompl-qrrt | drrt");
+                        "fibration-rrt | rrt | ompl-rrt | ompl-prrt | ompl-est | ompl-fmt | ompl-lbtrrt | ompl-qrrt | drrt | task-rrt");
   solve_cmd->add_option("--drrt-roadmap-time", solve.drrt_roadmap_time_s, "drrt: PRM seconds per robot (default 1)")
       ->check(numberAtLeast(0, false));
   solve_cmd->add_option("--time-limit", solve.time_limit_s, "Time budget in seconds")->check(numberAtLeast(0, true));
@@ -338,6 +346,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--restart-unit", solve.restart_unit,
                         "Restart a stalled root after unit x luby(k) iterations (default 0: never)");
+  solve_cmd->add_flag("--joint-nearest", solve.joint_nearest,
+                      "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
+  solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
+                        "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");
 
   std::string tree_scenario, tree_choice = "scenario", tree_data_dir;
   bool tree_dot = false;

@@ -46,6 +46,8 @@ fibtree_test(baselines_test baselines_test.cpp)
 target_include_directories(baselines_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${OMPL_INCLUDE_DIRS})
 fibtree_test(taskspace_test taskspace_test.cpp)
 target_include_directories(taskspace_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+target_compile_definitions(taskspace_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
+add_dependencies(taskspace_test fibtree)
 # Issue 13: the paper's mode, the tail remedies, the search trace, path shortcutting.
 fibtree_test(tails_test tails_test.cpp)
 target_include_directories(tails_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

@@ -390,12 +390,7 @@ TEST(BenchCampaign, MapsEveryPlannerNameOfTheAuthors) {
   EXPECT_EQ(cli::fibtreePlannerFor("DiscreteRRT"), "drrt:1");
   EXPECT_THROW(cli::fibtreePlannerFor("DiscreteRRT-x"), std::invalid_argument);
   EXPECT_THROW(cli::fibtreePlannerFor("PRM"), std::invalid_argument);
-  try {
-    cli::fibtreePlannerFor("RRTtask");
-    ADD_FAILURE() << "RRTtask accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("task-space"), std::string::npos) << e.what();
-  }
+  EXPECT_EQ(cli::fibtreePlannerFor("RRTtask"), "task-rrt");
 }
 
 TEST_F(BenchTest, CampaignBadInputNamesTheFileAndField) {
@@ -509,22 +504,16 @@ TEST(BenchCampaign, ReadsEveryBenchmarkFileOfTheAuthors) {
   for (const auto& f : fs::recursive_directory_iterator(root)) {
     if (f.path().extension() != ".yaml") continue;
     ++files;
-    try {
-      const cli::Campaign c = cli::readCampaign(f.path().string());
-      for (const auto& e : c.entries) {
-        ++entries;
-        EXPECT_TRUE(fs::exists(e.scenario_file)) << f.path() << " " << e.key;
-        EXPECT_EQ(e.runs, 10) << f.path();
-        EXPECT_GE(e.time_limit_s, 180.0) << f.path();
-      }
-    } catch (const scenarios::ScenarioError& e) {
-      // Only the task-space set (03) names a planner fibtree does not have yet.
-      EXPECT_NE(std::string(e.what()).find("RRTtask"), std::string::npos) << e.what();
-      EXPECT_NE(f.path().string().find("/03/"), std::string::npos) << e.what();
-      ++task_space;
+    const cli::Campaign c = cli::readCampaign(f.path().string());
+    for (const auto& e : c.entries) {
+      ++entries;
+      EXPECT_TRUE(fs::exists(e.scenario_file)) << f.path() << " " << e.key;
+      EXPECT_EQ(e.runs, 10) << f.path();
+      EXPECT_GE(e.time_limit_s, 180.0) << f.path();
+      for (const auto& planner : e.planners) task_space += planner.fibtree == "task-rrt";
     }
   }
   EXPECT_EQ(files, 32);
-  EXPECT_EQ(task_space, 4);
-  EXPECT_EQ(entries, 4 + 8 * 3 + 8 + 8);  // 00: one entry each; 01, 02: three; decomposition, prioritization: one
+  EXPECT_EQ(task_space, 4);  // set 03: FibrationRrt and RRTtask on each of its four scenarios
+  EXPECT_EQ(entries, 4 + 8 * 3 + 8 + 8 + 4);  // 00: one entry each; 01, 02: three; decomposition, prioritization: one; 03: one
 }

@@ -2,17 +2,25 @@
 // task-space edge in the tree model, Jacobian propagation, and Fibration-RRT on partial edges.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <numbers>
 
 #include "fibtree/collision/kinematics.hpp"
+#include "cli_run.hpp"
+#include "fibtree/engine/nearest.hpp"
 #include "fibtree/engine/partial_map.hpp"
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "fibtree/engine/tree_store.hpp"
 #include "fibtree/scenarios/urdf.hpp"
+#include "fixtures.hpp"
 #include "task_steering.hpp"
 #include "test_seed.hpp"
 
@@ -441,7 +449,7 @@ TEST(TaskScenario, BadInputNamesFileAndField) {
                  "projections.Projection1.frame", "has no frame 'kuka_arm_9_point'");
   expectBadInput(armScenario("", "Robot2: {config: [2.9, 0, 0.95]}"), "problem.goal", "out of reach");
   // In reach, but every solution puts the arm into the box (the TCP deep inside it).
-  expectBadInput(armScenario("", "Robot2: {config: [0.5, 0, 0.9]}"), "problem.goal", "invalid");
+  expectBadInput(armScenario("", "Robot2: {config: [0.5, 0, 0.9]}"), "problem.goal", "in collision");
   expectBadInput(armScenario("", "Robot1: {config: [0.4, -0.25, 0.95]}"), "problem.goal.Robot1", "not the TCP robot");
   expectBadInput(armScenario("", "max_iterations: 5"), "problem.goal.Robot2", "every TCP robot needs a target");
   expectBadInput(armScenario("", "Robot2: {config: [5, 0, 0.95]}"), "problem.goal.Robot2.config", "outside");
@@ -479,3 +487,230 @@ INSTANTIATE_TEST_SUITE_P(Set03, TaskSpaceFiles,
                                            TaskFile{"02_MultiRobotVerticalWall.yaml", 14, 5, engine::FibrationKind::Parallel, 0.05},
                                            TaskFile{"03_MobileManipulators.yaml", 30, 7, engine::FibrationKind::Parallel, 0.5}),
                          [](const auto& info) { return info.param.file.substr(3, info.param.file.size() - 8); });
+
+// ---- Issue 11, task space: TCP-keyed nearest neighbours, Task-RRT, the built-in scenarios ----
+
+TEST(TcpNearest, KeyedIndexMatchesBruteForce) {
+  // Vertices of a 7-D arm state followed by their 3-D TCP key; the index searches the keys under
+  // L-infinity. Compared with a brute-force scan over the keys (ties: the smaller id).
+  const std::uint64_t seed = fibtree::testing::testSeed(31);
+  spaces::Rng rng(seed);
+  const Arm arm = loadArm(false);
+  const int n = 7, k = 3;
+  engine::TreeStore store(n + k, 1 << 14);
+  std::vector<double> lo(3, -1e9), hi(3, 1e9);
+  spaces::Space key = spaces::Space::realVector(lo, hi);
+  key.setMetric(spaces::Metric::LInfinity);
+  engine::NearestIndex index(key, store, n);
+  std::vector<double> row(n + k), query(n), qkey(3);
+  for (int v = 0; v < 3000; ++v) {
+    arm.space.sampleUniform(rng, row.data());
+    const Eigen::Vector3d p = arm.kinematics->position(row.data());
+    for (int i = 0; i < 3; ++i) row[static_cast<std::size_t>(n + i)] = p[i];
+    store.add(row.data(), v == 0 ? engine::kNoVertex : 0);
+    index.update();
+    if (v % 50 != 0) continue;
+    for (int q = 0; q < 20; ++q) {
+      arm.space.sampleUniform(rng, query.data());
+      const Eigen::Vector3d x = arm.kinematics->position(query.data());
+      for (int i = 0; i < 3; ++i) qkey[static_cast<std::size_t>(i)] = x[i];
+      double best = std::numeric_limits<double>::infinity();
+      engine::VertexId best_id = engine::kNoVertex;
+      for (std::size_t id = 0; id < store.size(); ++id) {
+        const double d = key.distance(qkey.data(), store.state(static_cast<engine::VertexId>(id)) + n);
+        if (d < best) {
+          best = d;
+          best_id = static_cast<engine::VertexId>(id);
+        }
+      }
+      double got = 0.0;
+      ASSERT_EQ(index.nearest(qkey.data(), &got), best_id) << "seed " << seed << " vertices " << store.size();
+      EXPECT_EQ(got, best);
+    }
+  }
+}
+
+namespace {
+
+// Every state's TCPs inside their node boxes widened by the propagation's tolerance (5 mm).
+void expectTcpsInBoxes(const engine::Problem& p, const std::vector<std::vector<double>>& path) {
+  for (int i = 1; i < p.tree.size(); ++i) {
+    if (!p.tree.partialMap(i)) continue;
+    const spaces::Space& box = p.tree.node(i).space;
+    for (std::size_t s = 0; s < path.size(); ++s) {
+      const auto tcp = p.tree.projectFromRoot(i, path[s].data());
+      for (int c = 0; c < box.storageSize(); ++c) {
+        EXPECT_GE(tcp[static_cast<std::size_t>(c)], box.lowerBound(c) - 0.005 - 1e-9) << p.tree.node(i).name << " state " << s;
+        EXPECT_LE(tcp[static_cast<std::size_t>(c)], box.upperBound(c) + 0.005 + 1e-9) << p.tree.node(i).name << " state " << s;
+      }
+    }
+  }
+}
+
+engine::Result solveBuiltIn(const std::string& name, engine::PlannerKind planner, std::uint64_t seed, double limit,
+                            engine::Problem& problem) {
+  problem = scenarios::loadFile(scenarios::resolve(name), scenarios::LoadOptions{});
+  engine::PlannerSettings s;
+  s.planner = planner;
+  s.seed = seed;
+  s.threads = 1;
+  s.time_limit_s = limit;
+  return engine::solve(problem, s);
+}
+
+}  // namespace
+
+TEST(BuiltInTaskScenarios, MirrorTheAuthorsFiles) {
+  struct Case {
+    const char* name;
+    int dof, nodes;
+    engine::FibrationKind below_root;
+    double threshold;
+  };
+  for (const Case& c : {Case{"vertical-maze", 7, 2, engine::FibrationKind::Partial, 0.025},
+                        Case{"fixed-on-wall", 14, 5, engine::FibrationKind::Parallel, 0.05},
+                        Case{"mobile-manipulators", 30, 7, engine::FibrationKind::Parallel, 0.5}}) {
+    const engine::Problem p = scenarios::loadFile(scenarios::resolve(c.name), scenarios::LoadOptions{});
+    EXPECT_EQ(p.space.dof(), c.dof) << c.name;
+    EXPECT_EQ(p.tree.size(), c.nodes) << c.name;
+    EXPECT_EQ(p.tree.kindBelow(0), c.below_root) << c.name;
+    EXPECT_DOUBLE_EQ(p.goal_threshold, c.threshold) << c.name;
+    EXPECT_TRUE(p.makeChecker()->explainInvalid(p.start.data()).empty()) << c.name;
+    EXPECT_TRUE(p.makeChecker()->explainInvalid(p.goal.data()).empty()) << c.name;
+    EXPECT_TRUE(p.inGoal(p.goal.data())) << c.name;
+  }
+}
+
+// Seeds chosen once (one thread; a few seconds each on an idle core).
+TEST(BuiltInTaskScenarios, FixedOnWallSolvesAndChecks) {
+  engine::Problem p;
+  const engine::Result r = solveBuiltIn("fixed-on-wall", engine::PlannerKind::FibrationRrt, 3, 60, p);
+  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
+  const engine::PathCheck check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
+  expectTcpsInBoxes(p, r.path);
+  std::printf("fixed-on-wall: %.2f s, %zu states\n", r.time_s, r.path.size());
+}
+
+TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecks) {
+  engine::Problem p;
+  const engine::Result r = solveBuiltIn("mobile-manipulators", engine::PlannerKind::FibrationRrt, 3, 60, p);
+  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
+  const engine::PathCheck check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
+  expectTcpsInBoxes(p, r.path);
+  std::printf("mobile-manipulators: %.2f s, %zu states\n", r.time_s, r.path.size());
+}
+
+TEST(TaskRrt, SolvesAnArmAtAWallAndThePathChecks) {
+  const WallProblem w = wallProblem(true);
+  for (auto mode : {engine::PlannerSettings::TaskRrtMode::Fair, engine::PlannerSettings::TaskRrtMode::Authors}) {
+    engine::PlannerSettings s;
+    s.planner = engine::PlannerKind::TaskRrt;
+    s.task_rrt_mode = mode;
+    s.seed = 1;
+    s.threads = 1;
+    s.time_limit_s = 60;
+    const engine::Result r = engine::solve(w.problem, s);
+    ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
+    EXPECT_EQ(r.planner, "task-rrt");
+    const engine::PathCheck check = engine::checkPath(w.problem, r.path);
+    EXPECT_TRUE(check.valid) << check.reason;
+    ASSERT_EQ(r.nodes.size(), 1u);
+    if (mode == engine::PlannerSettings::TaskRrtMode::Fair) {
+      expectTcpsInBoxes(w.problem, r.path);
+      EXPECT_GT(r.nodes[0].lift_attempts, 0u);  // IK samples in the TCP box, part of it out of reach
+      EXPECT_GT(r.nodes[0].lift_failures, 0u);
+    } else {
+      EXPECT_EQ(r.nodes[0].lift_attempts, 0u);  // the arm has no tcp_*_limits: joint-space samples, as the authors'
+    }
+    std::printf("task-rrt (%s): %.2f s, %llu iterations, %llu of %llu lifts failed\n",
+                mode == engine::PlannerSettings::TaskRrtMode::Fair ? "fair" : "authors", r.time_s,
+                static_cast<unsigned long long>(r.iterations), static_cast<unsigned long long>(r.nodes[0].lift_failures),
+                static_cast<unsigned long long>(r.nodes[0].lift_attempts));
+  }
+}
+
+TEST(TaskRrt, StopsWithinTheLimitWhenUnsolvable) {
+  // A barrier across the whole TCP slab (every z, into the wall) between start and goal: the
+  // propagation keeps the TCP in its box, so no edge crosses it.
+  WallProblem w = wallProblem(false);
+  auto world = std::make_shared<collision::World>(*w.problem.world);
+  world->add("barrier", collision::Shape::box({0.1, 0.02, 2.0}), Eigen::Isometry3d(Eigen::Translation3d(0.41, 0.05, 1.0)));
+  w.problem.world = world;
+  ASSERT_TRUE(w.problem.makeChecker()->explainInvalid(w.problem.start.data()).empty());
+  ASSERT_TRUE(w.problem.makeChecker()->explainInvalid(w.problem.goal.data()).empty());
+  engine::PlannerSettings s;
+  s.planner = engine::PlannerKind::TaskRrt;
+  s.seed = 1;
+  s.threads = 1;
+  s.time_limit_s = 1.0;
+  const engine::Result r = engine::solve(w.problem, s);
+  EXPECT_FALSE(r.solved());
+  EXPECT_LE(r.time_s, 1.05);
+  EXPECT_GT(r.iterations, 0u);
+}
+
+TEST(TaskRrt, RefusesAProblemWithoutArms) {
+  const engine::Problem p = scenarios::loadText(fibtree::testing::kWalledInPair, "walled-in-pair");
+  engine::PlannerSettings s;
+  s.planner = engine::PlannerKind::TaskRrt;
+  s.time_limit_s = 1.0;
+  const engine::Result r = engine::solve(p, s);
+  EXPECT_EQ(r.status, engine::Status::InvalidInput);
+  EXPECT_NE(r.message.find("ProjectionTaskSpace"), std::string::npos) << r.message;
+}
+
+TEST(VerticalMazeCover, CoversTheMeshInFrontOfTheWall) {
+  const fs::path stl = kReference / "objects/maze.stl";
+  if (!fs::exists(stl)) GTEST_SKIP() << "reference data absent (" << stl << ")";
+  const engine::Problem p = scenarios::loadFile(scenarios::resolve("vertical-maze"), scenarios::LoadOptions{});
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> boxes;  // the world's boxes, as AABBs
+  for (const auto& o : p.world->obstacles())
+    if (o.shape.type == collision::Shape::Type::Box) boxes.push_back({o.aabb_lo, o.aabb_hi});
+  ASSERT_GT(boxes.size(), 40u);
+  // The mesh as VerticalMaze places it; points sampled on every triangle.
+  std::ifstream in(stl);
+  std::vector<Eigen::Vector3d> vertices;
+  for (std::string word; in >> word;)
+    if (word == "vertex") {
+      Eigen::Vector3d v;
+      in >> v.x() >> v.y() >> v.z();
+      vertices.push_back(Eigen::Vector3d(0.55, 0.1, 0.85) + Eigen::AngleAxisd(1.57, Eigen::Vector3d::UnitZ()) * (0.15 * v));
+    }
+  ASSERT_EQ(vertices.size() % 3, 0u);
+  std::size_t samples = 0, uncovered = 0;
+  for (std::size_t t = 0; t + 2 < vertices.size(); t += 3)
+    for (int a = 0; a <= 10; ++a)
+      for (int b = 0; a + b <= 10; ++b) {
+        const Eigen::Vector3d x = vertices[t] + (a / 10.0) * (vertices[t + 1] - vertices[t]) + (b / 10.0) * (vertices[t + 2] - vertices[t]);
+        ++samples;
+        bool inside = false;
+        for (const auto& [lo, hi] : boxes)
+          inside = inside || ((x.array() >= lo.array() - 1e-9).all() && (x.array() <= hi.array() + 1e-9).all());
+        uncovered += !inside;
+      }
+  EXPECT_EQ(uncovered, 0u) << "of " << samples << " points on the mesh";
+}
+
+TEST(TaskScenarioCli, BadTaskTargetsExitTwoWithOneLine) {
+  const fs::path dir = fs::temp_directory_path() / ("fibtree-task-bad-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  struct Case {
+    std::string name, frame, goal, words;
+  };
+  for (const Case& c : {Case{"reach", "", "Robot2: {config: [2.9, 0, 0.95]}", "out of reach"},
+                        Case{"collide", "", "Robot2: {config: [0.5, 0, 0.9]}", "in collision"},
+                        Case{"frame", ", frame: kuka_arm_9_point", "Robot2: {config: [0.4, -0.25, 0.95]}", "kuka_arm_9_point"}}) {
+    const fs::path file = dir / (c.name + ".yaml");
+    std::ofstream(file) << armScenario(c.frame, c.goal);
+    const fibtree::testing::CliRun run =
+        fibtree::testing::runCli("solve " + file.string() + " --data-dir " + projectData().data_dir + " --time-limit 5");
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_NE(run.output.find(file.string()), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(c.words), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(c.name == "frame" ? "projections.Projection1.frame" : "problem.goal"), std::string::npos) << run.output;
+    EXPECT_LE(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  }
+  fs::remove_all(dir);
+}

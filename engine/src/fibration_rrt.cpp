@@ -139,7 +139,7 @@ void runRounds(scheduler::Scheduler& sched, std::vector<std::unique_ptr<NodePlan
 // a task-space image, or a node over several such arm nodes (each arm driven along its own TCP
 // line, zipped by progress; the node's checker sees the arms' contacts).
 void addTaskSteering(const FibrationTree& tree, int node, const std::shared_ptr<const collision::MotionValidator>& motion,
-                     NodeSetup& setup) {
+                     bool tcp_nearest, NodeSetup& setup) {
   std::vector<TaskArm> arms;
   spaces::Space boxes;
   const auto& axes = tree.node(node).root_axes;
@@ -160,7 +160,10 @@ void addTaskSteering(const FibrationTree& tree, int node, const std::shared_ptr<
       if (tree.kindBelow(c) == FibrationKind::Partial && tree.node(c).anchor == tree.node(node).anchor)
         take(c, tree.node(c).children[0]);
   }
-  if (!arms.empty()) setup.steering = std::make_shared<TaskSteering>(std::make_shared<TaskSpaceMap>(std::move(arms)), boxes, motion);
+  if (arms.empty()) return;
+  auto map = std::make_shared<TaskSpaceMap>(std::move(arms));
+  setup.steering = std::make_shared<TaskSteering>(map, boxes, motion);
+  if (tcp_nearest) setup.nearest_key = map;
 }
 
 scheduler::QuantumSizer makeSizer(const FibrationTree& tree, const PlannerSettings& settings) {
@@ -236,10 +239,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       auto sampler = std::make_shared<PartialRestrictionSampler>(tree, i, children, settings);
       lift_samplers[i] = sampler;
       setup.sampler = sampler;
-      addTaskSteering(tree, i, motion, setup);
+      addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     } else if (!children.empty()) {
       setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
-      addTaskSteering(tree, i, motion, setup);
+      addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     }
     if (i == 0) root_setup = setup;
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
@@ -290,7 +293,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (planners[i]->solved() && tree.isLeaf(i)) noteSolved(i);
 
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
-    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id)) {
+    // A node over task-space arms (not itself partial) has no section search: its straight
+    // segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
+    const bool over_arms = tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering;
+    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !over_arms) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
       const std::size_t before = planner_of(id).vertices();
@@ -347,7 +353,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       result.nodes.back().lift_failures = lift_samplers[i]->liftFailures();
     }
     if (settings.keep_search_tree_vertices > 0)
-      result.search_trees.push_back(keepSearchTree(planner_of(i).store(), i, settings.keep_search_tree_vertices));
+      result.search_trees.push_back(keepSearchTree(planner_of(i).store(), i, settings.keep_search_tree_vertices, planner_of(i).space().storageSize()));
   }
   result.root_restarts = restarts.restarts();
   const NodePlanner& root = restarts.best();

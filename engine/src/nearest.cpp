@@ -17,9 +17,10 @@ struct BlockView {
   const TreeStore* store;
   std::size_t begin, count;
   const int* axes;
+  int key_offset;
   std::size_t kdtree_get_point_count() const { return count; }
   double kdtree_get_pt(std::size_t i, std::size_t dim) const {
-    return store->state(static_cast<VertexId>(begin + i))[axes[dim]];
+    return store->state(static_cast<VertexId>(begin + i))[key_offset + axes[dim]];
   }
   template <class Box>
   bool kdtree_get_bbox(Box&) const {
@@ -49,10 +50,16 @@ struct NearestIndex::LevelSet {
 };
 
 NearestIndex::NearestIndex(spaces::Space space, const TreeStore& store, NearestIndexSettings settings)
-    : space_(std::move(space)), store_(store), settings_(settings), axes_(space_.euclideanAxes()),
-      current_(new LevelSet) {
+    : NearestIndex(std::move(space), store, 0, settings) {
   if (space_.storageSize() != store_.stateSize())
     throw std::invalid_argument("NearestIndex: space and tree store disagree on the state size");
+}
+
+NearestIndex::NearestIndex(spaces::Space space, const TreeStore& store, int key_offset, NearestIndexSettings settings)
+    : space_(std::move(space)), store_(store), settings_(settings), axes_(space_.euclideanAxes()),
+      key_offset_(key_offset), current_(new LevelSet) {
+  if (key_offset_ < 0 || key_offset_ + space_.storageSize() > store_.stateSize())
+    throw std::invalid_argument("NearestIndex: the key lies outside the tree store's states");
   if (static_cast<int>(axes_.size()) > kMaxAxes) throw std::invalid_argument("NearestIndex: too many axes");
   if (settings_.tail_capacity < 1 || settings_.leaf_size < 1)
     throw std::invalid_argument("NearestIndex: tail capacity and leaf size must be >= 1");
@@ -117,7 +124,7 @@ void NearestIndex::buildOne() {
     next->levels.pop_back();
   }
   auto level = std::make_shared<Level>();
-  level->view = BlockView{&store_, begin, count, axes_.data()};
+  level->view = BlockView{&store_, begin, count, axes_.data(), key_offset_};
   if (!axes_.empty()) {
     level->tree = std::make_unique<KdTree>(static_cast<int>(axes_.size()), level->view,
                                            nanoflann::KDTreeSingleIndexAdaptorParams(settings_.leaf_size));
@@ -128,7 +135,7 @@ void NearestIndex::buildOne() {
   for (std::size_t i = 0; i < count; ++i) {
     const auto id = static_cast<VertexId>(begin + (level->tree ? level->tree->vAcc[i] : i));
     level->ids[i] = id;
-    const double* src = store_.state(id);
+    const double* src = store_.state(id) + key_offset_;
     std::copy(src, src + n, level->states.begin() + static_cast<std::ptrdiff_t>(i * n));
   }
   next->levels.push_back(std::move(level));
@@ -243,7 +250,7 @@ VertexId NearestIndex::nearest(const double* query, double* distance, std::uint6
   evaluated += published - std::min(published, set->sealed);
   for (std::size_t i = set->sealed; i < published; ++i) {
     const auto id = static_cast<VertexId>(i);
-    const double d = space_.distance(query, store_.state(id));
+    const double d = space_.distance(query, store_.state(id) + key_offset_);
     if (d < best || (d == best && id < best_id)) {
       best = d;
       best_id = id;

@@ -12,7 +12,13 @@ namespace fibtree::engine {
 
 ProblemGoal::ProblemGoal(const Problem& problem) : problem_(problem) {}
 bool ProblemGoal::satisfied(const double* q) const { return problem_.inGoal(q); }
-void ProblemGoal::sampleGoal(spaces::Rng&, double* out) const { std::copy(problem_.goal.begin(), problem_.goal.end(), out); }
+void ProblemGoal::sampleGoal(spaces::Rng& rng, double* out) const {
+  std::copy(problem_.goal.begin(), problem_.goal.end(), out);
+  // A task goal is a TCP region: each goal sample is another IK solution of its targets (one
+  // lifted state would pull every arm towards one joint configuration out of a continuum).
+  if (problem_.goal_map && !problem_.goal_map->lift(problem_.goal_task.data(), rng, out))
+    std::copy(problem_.goal.begin(), problem_.goal.end(), out);
+}
 double ProblemGoal::distance(const double* q) const {
   return std::max(0.0, problem_.goalDistance(q) - problem_.goal_threshold);
 }
@@ -36,18 +42,37 @@ void PathSnapshot::sampleUniform(const spaces::Space& space, spaces::Rng& rng, d
   at(space, rng.uniform01(), out);
 }
 
+namespace {
+
+int keySize(const NodeSetup& setup) { return setup.nearest_key ? setup.nearest_key->childSize() : 0; }
+
+spaces::Space keySpace(const NodeSetup& setup, const spaces::Space& space) {
+  if (!setup.nearest_key) return space;
+  const std::vector<double> lo(static_cast<std::size_t>(keySize(setup)), -1e9), hi(lo.size(), 1e9);
+  spaces::Space key = spaces::Space::realVector(lo, hi);
+  key.setMetric(spaces::Metric::LInfinity);
+  return key;
+}
+
+// Room on the stack for a state and its key; larger nodes use the heap.
+constexpr std::size_t kStackState = 128;
+
+}  // namespace
+
 NodePlanner::NodePlanner(NodeSetup setup)
-    : setup_(std::move(setup)), space_(setup_.motion->checker().space()),
-      store_(space_.storageSize(), setup_.max_vertices), index_(space_, store_) {
+    : setup_(std::move(setup)), space_(setup_.motion->checker().space()), key_size_(keySize(setup_)),
+      key_space_(keySpace(setup_, space_)), store_(space_.storageSize() + key_size_, setup_.max_vertices),
+      index_(key_space_, store_, key_size_ > 0 ? space_.storageSize() : 0) {
   if (static_cast<int>(setup_.start.size()) != space_.storageSize())
     throw std::invalid_argument("node planner: the start has the wrong size");
   if (!setup_.goal) throw std::invalid_argument("node planner: no goal region");
-  bytes_per_vertex_ = static_cast<std::size_t>(space_.storageSize()) * sizeof(double) + sizeof(VertexId) + 1 +
-                      NearestIndex::bytesPerVertex(space_.storageSize());
+  bytes_per_vertex_ = static_cast<std::size_t>(space_.storageSize() + key_size_) * sizeof(double) + sizeof(VertexId) +
+                      1 + NearestIndex::bytesPerVertex(key_space_.storageSize());
   // Before the first vertex, so that the store's start chunk counts once as fixed memory.
   fixed_bytes_ = store_.memoryBytes();
   if (setup_.budget) setup_.budget->chargeFixed(fixed_bytes_ + bytes_per_vertex_);
-  store_.add(setup_.start.data(), kNoVertex);
+  if (addVertex(setup_.start.data(), kNoVertex) == kNoVertex)
+    throw std::invalid_argument("node planner: the start has no key (outside the joint limits)");
   index_.update();
   if (setup_.goal->satisfied(setup_.start.data())) publishSolution(0);
 }
@@ -124,7 +149,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
     if ((setup_.stop_when_solved && solved()) || stop.stopRequested()) break;
     if (!drawSample(rng, sample, scratch)) continue;
     double d = 0.0;
-    const VertexId near = index_.nearest(sample, &d, &scratch.distance_evaluations);
+    const VertexId near = nearestTo(sample, &d, &scratch.distance_evaluations);
     if (!(d > 0.0)) continue;  // the sample is already in the tree
     const double* near_state = store_.state(near);
     if (!setup_.move_blocks.empty() && rng.uniform01() < setup_.block_move_probability) {
@@ -145,7 +170,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
           halt = true;
           break;
         }
-        last = store_.add(q, last);
+        last = addVertex(q, last);
         if (last == kNoVertex) {
           refundVertex();
           stop.requestStop(scheduler::StopReason::VertexLimit);
@@ -179,7 +204,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
       stop.requestStop(scheduler::StopReason::MemoryLimit);
       break;
     }
-    const VertexId id = store_.add(target, near);
+    const VertexId id = addVertex(target, near);
     if (id == kNoVertex) {
       refundVertex();
       stop.requestStop(scheduler::StopReason::VertexLimit);
@@ -213,16 +238,27 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
   double* sample = scratch.sample.data();
   double* extended = scratch.extended.data();
   const std::size_t n = static_cast<std::size_t>(space_.storageSize());
+  const std::size_t keys = static_cast<std::size_t>(key_size_);
+  std::vector<double> sample_key(keys), state_key(keys);  // keyed nodes: buffered vertices keep their keys
+  auto buffer = [&](const double* q, std::int64_t parent) {
+    out.states.insert(out.states.end(), q, q + n);
+    out.parents.push_back(parent);
+    if (keys == 0) return;
+    if (!keyOf(q, state_key.data())) std::fill(state_key.begin(), state_key.end(), std::numeric_limits<double>::quiet_NaN());
+    out.keys.insert(out.keys.end(), state_key.begin(), state_key.end());
+  };
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if (stop.stopRequested()) break;
     if (!drawSample(rng, sample, scratch)) continue;
     double d = 0.0;
-    std::int64_t parent = index_.nearest(sample, &d, &scratch.distance_evaluations);
+    std::int64_t parent = nearestTo(sample, &d, &scratch.distance_evaluations);
+    if (keys > 0 && !keyOf(sample, sample_key.data())) continue;
     scratch.distance_evaluations += out.size();
     const double* near_state = store_.state(static_cast<VertexId>(parent));
     for (std::size_t k = 0; k < out.size(); ++k) {  // the quantum's own new vertices (a few dozen)
-      const double dk = space_.distance(sample, out.states.data() + k * n);
+      const double dk = keys == 0 ? space_.distance(sample, out.states.data() + k * n)
+                                  : key_space_.distance(sample_key.data(), out.keys.data() + k * keys);
       if (dk < d) {
         d = dk;
         parent = -static_cast<std::int64_t>(k) - 1;
@@ -241,8 +277,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
       bool reached = false;
       for (std::size_t k = 0; k * n < scratch.chain.size() && !reached; ++k) {
         const double* q = scratch.chain.data() + k * n;
-        out.states.insert(out.states.end(), q, q + n);
-        out.parents.push_back(parent);
+        buffer(q, parent);
         parent = -static_cast<std::int64_t>(out.size());  // the state just buffered
         reached = setup_.stop_when_solved && setup_.goal->satisfied(q);
       }
@@ -258,8 +293,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
       target = extended;
     }
     if (!setup_.motion->checkMotion(near_state, target, ctx)) continue;
-    out.states.insert(out.states.end(), target, target + n);
-    out.parents.push_back(parent);
+    buffer(target, parent);
     if (setup_.stop_when_solved && setup_.goal->satisfied(target)) {
       ++done;
       break;
@@ -280,7 +314,7 @@ void NodePlanner::merge(ExpandBuffer& buffer, scheduler::StopToken& stop) {
       stop.requestStop(scheduler::StopReason::MemoryLimit);
       return;
     }
-    const VertexId id = store_.add(state, parent);
+    const VertexId id = addVertex(state, parent);
     if (id == kNoVertex) {
       refundVertex();
       stop.requestStop(scheduler::StopReason::VertexLimit);
@@ -314,7 +348,7 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
       if (f > 0.0 && chargeVertex()) {
         partial.resize(q.size());
         space_.interpolate(store_.state(last), q.data(), f, partial.data());
-        const VertexId id = store_.add(partial.data(), last);
+        const VertexId id = addVertex(partial.data(), last);
         if (id != kNoVertex) {
           index_.update();
           last = id;
@@ -332,7 +366,7 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
     }
     // A full tree or a spent budget ends the chain; the next expand() trips the stop.
     if (!chargeVertex()) break;
-    const VertexId id = store_.add(q.data(), last);
+    const VertexId id = addVertex(q.data(), last);
     if (id == kNoVertex) {
       refundVertex();
       break;
@@ -348,6 +382,37 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
   }
   if (valid_count) *valid_count = added;
   return last;
+}
+
+bool NodePlanner::keyOf(const double* q, double* key) const {
+  if (!setup_.nearest_key) {
+    std::copy(q, q + space_.storageSize(), key);
+    return true;
+  }
+  return setup_.nearest_key->project(q, key);
+}
+
+VertexId NodePlanner::addVertex(const double* q, VertexId parent) {
+  if (key_size_ == 0) return store_.add(q, parent);
+  const std::size_t n = static_cast<std::size_t>(space_.storageSize()), size = n + static_cast<std::size_t>(key_size_);
+  std::array<double, kStackState> stack;
+  std::vector<double> heap(size > kStackState ? size : 0);
+  double* row = size > kStackState ? heap.data() : stack.data();
+  std::copy(q, q + n, row);
+  if (!keyOf(q, row + n)) std::fill(row + n, row + size, std::numeric_limits<double>::quiet_NaN());
+  return store_.add(row, parent);
+}
+
+VertexId NodePlanner::nearestTo(const double* q, double* distance, std::uint64_t* evaluations) const {
+  if (key_size_ == 0) return index_.nearest(q, distance, evaluations);
+  std::array<double, kStackState> stack;
+  std::vector<double> heap(static_cast<std::size_t>(key_size_) > kStackState ? static_cast<std::size_t>(key_size_) : 0);
+  double* key = heap.empty() ? stack.data() : heap.data();
+  if (!keyOf(q, key)) {
+    if (distance) *distance = 0.0;  // no image: the caller skips the sample
+    return 0;
+  }
+  return index_.nearest(key, distance, evaluations);
 }
 
 VertexId NodePlanner::closestToGoal(double* distance) const {

@@ -13,6 +13,7 @@
 
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/engine/nearest.hpp"
+#include "fibtree/engine/partial_map.hpp"
 #include "fibtree/engine/tree_store.hpp"
 #include "fibtree/scheduler/stop_token.hpp"
 #include "fibtree/spaces/rng.hpp"
@@ -46,11 +47,13 @@ struct ExtendScratch {
 /// is a vertex of the tree; -(k + 1) is the k-th vertex of this buffer.
 struct ExpandBuffer {
   std::vector<double> states;
+  std::vector<double> keys;  ///< the states' nearest-neighbour keys (NodeSetup::nearest_key)
   std::vector<std::int64_t> parents;
   std::vector<VertexId> merged_ids;
   std::size_t size() const { return parents.size(); }
   void clear() {
     states.clear();
+    keys.clear();
     parents.clear();
     merged_ids.clear();
   }
@@ -186,6 +189,10 @@ struct NodeSetup {
   /// addChain() also tests the valid prefix it keeps of a blocked segment against the goal.
   bool goal_check_partial = false;
   std::uint64_t shortcut_seed = 0;
+  /// Task-space nodes (spec A.3.4): nearest neighbours by the image of a state under this map
+  /// (the stacked TCP positions of its arms) in L-infinity, not by the joint metric. The key is
+  /// computed once per vertex and stored after its state. Null: the node's own metric.
+  std::shared_ptr<const PartialMap> nearest_key;
 };
 
 class NodePlanner {
@@ -254,6 +261,12 @@ class NodePlanner {
   void maybePublishAlternative(VertexId goal_vertex);
   PathSnapshot* snapshotTo(VertexId goal_vertex) const;
   std::vector<std::vector<double>> pathTo(VertexId v) const;
+  /// Appends a vertex (with its key, on keyed nodes); kNoVertex when the store is full.
+  VertexId addVertex(const double* q, VertexId parent);
+  /// Writes the key of q into `key` (FK on keyed nodes); false when q has none.
+  bool keyOf(const double* q, double* key) const;
+  /// The nearest vertex to q under the index's metric (the key's, on keyed nodes).
+  VertexId nearestTo(const double* q, double* distance, std::uint64_t* evaluations) const;
   /// Books one more vertex against the budget (true when there is none).
   bool chargeVertex() { return !setup_.budget || setup_.budget->charge(bytes_per_vertex_); }
   void refundVertex() {
@@ -262,6 +275,8 @@ class NodePlanner {
 
   NodeSetup setup_;
   const spaces::Space& space_;
+  int key_size_ = 0;        ///< doubles of the key after each stored state (0: no key)
+  spaces::Space key_space_;  ///< what the index measures: the node's space, or R^key_size_ in L-infinity
   TreeStore store_;
   NearestIndex index_;
   // Read on every iteration by every worker of the node: kept off the line of the counter below.

@@ -36,10 +36,10 @@ std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings) {
   return std::make_shared<MemoryBudget>(static_cast<std::size_t>(std::min(*settings.max_memory_mb, 1e12) * (1 << 20)));
 }
 
-SearchTree keepSearchTree(const TreeStore& store, int node, std::size_t max_vertices) {
+SearchTree keepSearchTree(const TreeStore& store, int node, std::size_t max_vertices, int state_size) {
   SearchTree out;
   out.node = node;
-  out.state_size = store.stateSize();
+  out.state_size = state_size;
   const std::size_t total = store.size();
   out.total_vertices = total;
   if (total == 0 || max_vertices == 0) return out;

@@ -25,6 +25,7 @@ std::shared_ptr<MemoryBudget> makeBudget(const PlannerSettings& settings);
 
 /// Up to `max_vertices` vertices of `store` (every stride-th) for Result::search_trees; the store
 /// must be settled (no adds running).
-SearchTree keepSearchTree(const TreeStore& store, int node, std::size_t max_vertices);
+/// `state_size`: the states' leading doubles to keep (a keyed node stores its keys after them).
+SearchTree keepSearchTree(const TreeStore& store, int node, std::size_t max_vertices, int state_size);
 
 }  // namespace fibtree::engine::detail

@@ -10,6 +10,7 @@
 #include "rrt.hpp"
 #include "shortcut_step.hpp"
 #include "solve_context.hpp"
+#include "task_rrt.hpp"
 
 namespace fibtree::engine {
 namespace {
@@ -124,6 +125,9 @@ void runPlanner(const Problem& problem, const PlannerSettings& settings, const d
     case PlannerKind::Rrt:
       detail::runRrt(problem, settings, resolved, motion, stop, result);
       return;
+    case PlannerKind::TaskRrt:
+      detail::runTaskRrt(problem, settings, resolved, motion, stop, result);
+      return;
   }
   throw std::logic_error("solve: planner kind " + std::to_string(static_cast<int>(settings.planner)) + " has no branch");
 }
@@ -145,8 +149,13 @@ void plan(const Problem& problem, const PlannerSettings& settings, Clock::time_p
   auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
   const detail::ResolvedSettings resolved = resolve(problem, settings, result);
   runPlanner(problem, settings, resolved, motion, stop, result);
-  // Shortcutting (issue 13) with the planners' own validator, within the solve's deadline.
-  detail::shortenSolvedPath(settings, *motion, started, stop.deadline(), stop.parent(), result);
+  // Shortcutting (issue 13) with the planners' own validator, within the solve's deadline. Not
+  // on task-space problems: a straight joint-space segment leaves the TCPs' task space (spec A.5.2).
+  bool task_space = false;
+  for (int i = 1; i < problem.tree.size(); ++i) task_space = task_space || problem.tree.partialMap(i) != nullptr;
+  PlannerSettings shortening = settings;
+  if (task_space) shortening.simplify = false;
+  detail::shortenSolvedPath(shortening, *motion, started, stop.deadline(), stop.parent(), result);
 }
 
 }  // namespace

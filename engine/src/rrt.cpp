@@ -29,7 +29,7 @@ void runRrt(const Problem& problem, const PlannerSettings& settings, const Resol
   result.vertices = node.vertices();
   result.tree_bytes = node.treeBytes();
   if (settings.keep_search_tree_vertices > 0)
-    result.search_trees.push_back(keepSearchTree(node.store(), 0, settings.keep_search_tree_vertices));
+    result.search_trees.push_back(keepSearchTree(node.store(), 0, settings.keep_search_tree_vertices, node.space().storageSize()));
   if (node.solved()) {
     result.status = Status::Exact;
     result.path = node.path();

@@ -7,7 +7,7 @@ namespace fibtree::engine {
 namespace {
 
 // One table per vocabulary: toString, parse and the name lists read the same rows.
-constexpr std::array<std::pair<PlannerKind, const char*>, 9> kPlanners{{
+constexpr std::array<std::pair<PlannerKind, const char*>, 10> kPlanners{{
     {PlannerKind::FibrationRrt, "fibration-rrt"},
     {PlannerKind::Rrt, "rrt"},
     {PlannerKind::OmplRrt, "ompl-rrt"},
@@ -17,6 +17,7 @@ constexpr std::array<std::pair<PlannerKind, const char*>, 9> kPlanners{{
     {PlannerKind::OmplLbtrrt, "ompl-lbtrrt"},
     {PlannerKind::OmplQrrt, "ompl-qrrt"},
     {PlannerKind::Drrt, "drrt"},
+    {PlannerKind::TaskRrt, "task-rrt"},
 }};
 constexpr std::array<std::pair<TreeChoice, const char*>, 4> kTrees{{
     {TreeChoice::Scenario, "scenario"},

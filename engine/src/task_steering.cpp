@@ -98,7 +98,7 @@ std::vector<std::vector<double>> TaskSteering::controller(std::size_t arm, const
     }
     if (next_error >= error) {
       if (++non_improving > settings_.max_non_improving) break;
-    } else {
+    } else if (!settings_.cumulative_non_improving) {
       non_improving = 0;
     }
     iterates.emplace_back(next.data(), next.data() + n);
@@ -142,7 +142,7 @@ void TaskSteering::steer(const double* from, const double* to, collision::Collis
       const auto& list = lists[a];
       const double* q = from + arms[a].parent_offset;  // an arm that cannot move holds its start
       if (!list.empty()) {
-        const auto reached = static_cast<std::size_t>(std::ceil(s * static_cast<double>(list.size())));
+        const auto reached = settings_.zip_by_index ? k : static_cast<std::size_t>(std::ceil(s * static_cast<double>(list.size())));
         q = list[std::min(list.size(), std::max<std::size_t>(reached, 1)) - 1].data();
       }
       std::copy(q, q + arms[a].kinematics->coordinates(), state.begin() + arms[a].parent_offset);
@@ -167,6 +167,11 @@ void TaskSteering::steer(const double* from, const double* to, collision::Collis
     last = state;
     have_pending = false;
   }
+}
+
+void TaskGoal::sampleGoal(spaces::Rng& rng, double* out) const {
+  std::copy(reference_.begin(), reference_.end(), out);
+  if (!map_->lift(target_.data(), rng, out)) std::copy(reference_.begin(), reference_.end(), out);
 }
 
 double TaskGoal::tcpDistance(const double* q) const {

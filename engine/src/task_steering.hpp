@@ -25,6 +25,10 @@ struct PropagationSettings {
   double tcp_tolerance = 0.005;   ///< how far a TCP may leave its node's box (m)
   double line_tolerance = 0.002;  ///< an iterate farther than this (m) from the TCP line ends the edge
   int corrector_steps = 2;        ///< Newton steps per iterate back onto the TCP line (0: the authors' controller)
+  /// The authors' bookkeeping (task-rrt --task-rrt-mode authors): non-improving steps counted
+  /// over the whole edge, never reset; arms zipped by index, not by progress.
+  bool cumulative_non_improving = false;
+  bool zip_by_index = false;
 };
 
 /// Propagation on a node whose only child hangs on a task-space edge: each arm's TCP moves on a
@@ -60,7 +64,8 @@ class TaskGoal final : public GoalRegion {
            double threshold)
       : map_(std::move(map)), target_(std::move(target)), reference_(std::move(reference)), threshold_(threshold) {}
   bool satisfied(const double* q) const override { return tcpDistance(q) <= threshold_; }
-  void sampleGoal(spaces::Rng&, double* out) const override { std::copy(reference_.begin(), reference_.end(), out); }
+  /// Another IK solution of the target each time (the reference state when IK fails).
+  void sampleGoal(spaces::Rng& rng, double* out) const override;
   double distance(const double* q) const override { return std::max(0.0, tcpDistance(q) - threshold_); }
 
  private:

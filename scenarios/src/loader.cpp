@@ -737,8 +737,9 @@ TaskTargets liftTask(const Reader& problem, const std::string& which, const Prob
   if (ik_failed == attempts)
     problem.fail(which, "no lift reaches the TCP targets (inverse kinematics failed in all " + std::to_string(attempts) +
                    " attempts): out of reach");
-  problem.fail(which, "every lift of the TCP targets in " + std::to_string(attempts) + " attempts is invalid (" +
-                 std::to_string(attempts - ik_failed) + " IK solutions, the last: " + last_why + ")");
+  problem.fail(which, "every IK solution of the TCP targets found in " + std::to_string(attempts) +
+                         " attempts is in collision or out of bounds (" + std::to_string(attempts - ik_failed) +
+                         " solutions; the last: " + last_why + ")");
   return out;
 }
 
@@ -811,6 +812,8 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
   for (std::size_t g = 0; g < flat.size(); ++g) {
     const AtomicRobot& a = flat[g]->atomic;
     engine::RobotInstance inst{a.key, a.model, a.space, p.space.storageSize(), config_offset};
+    inst.tcp_lower = a.tcp_lower;  // task-rrt's sampling box (the authors' RRTtask: joint space without one)
+    inst.tcp_upper = a.tcp_upper;
     p.space.append(a.space, static_cast<int>(g));
     config_offset += a.space.dof();
     p.robots.push_back(inst);

@@ -34,6 +34,9 @@ struct NearestIndexSettings {
 class NearestIndex {
  public:
   NearestIndex(spaces::Space space, const TreeStore& store, NearestIndexSettings settings = {});
+  /// An index over a key stored after each vertex's state: `space` is the key's space, and the
+  /// key of vertex id is store.state(id) + key_offset (task-space nodes index their TCPs).
+  NearestIndex(spaces::Space space, const TreeStore& store, int key_offset, NearestIndexSettings settings = {});
   ~NearestIndex();
   NearestIndex(const NearestIndex&) = delete;
   NearestIndex& operator=(const NearestIndex&) = delete;
@@ -62,6 +65,7 @@ class NearestIndex {
   const TreeStore& store_;
   NearestIndexSettings settings_;
   std::vector<int> axes_;
+  int key_offset_ = 0;
   struct alignas(64) ReaderSlot {
     std::atomic<int> inside{0};
   };

@@ -22,6 +22,8 @@ struct RobotInstance {
   spaces::Space space;   ///< the robot's own space (group 0)
   int state_offset = 0;  ///< where its coordinates start in the root state
   int config_offset = 0; ///< where its numbers start in a root configuration
+  /// A task-space arm's TCP box from the scenario (tcp_lower_limits / tcp_upper_limits), if given.
+  std::vector<double> tcp_lower, tcp_upper;
 };
 
 /// What a scenario file may set for a planner (its planner_settings): the optional fields of

@@ -24,6 +24,7 @@ enum class PlannerKind {
   OmplLbtrrt,    ///< OMPL's LBT-RRT, ended at its first solution
   OmplQrrt,      ///< OMPL 1.5.2's QRRT (2020) over the prioritization chain's levels
   Drrt,          ///< discrete RRT over per-robot PRM roadmaps (decomposition tree's leaves)
+  TaskRrt,       ///< the paper's task-space baseline: RRT on the root, IK samples, Jacobian propagation
 };
 
 /// Which fibration tree Fibration-RRT plans over.
@@ -126,6 +127,16 @@ struct PlannerSettings {
   // run built: per tree node, up to this many of its search tree's vertices, spread evenly over
   // insertion order, are copied into Result::search_trees when the solve ends. 0: none.
   std::size_t keep_search_tree_vertices = 0;
+
+  // Task space (issue 11: partial fibrations, Task-RRT; docs/DESIGN.md "Partial fibrations").
+  /// Nodes over task-space arms find nearest neighbours by their TCP positions (L-infinity over
+  /// the stacked TCPs, spec A.3.4); off: by the joint metric.
+  bool tcp_nearest = true;
+  /// task-rrt: the fair baseline (every arm samples its TCP box, propagation as Fibration-RRT's)
+  /// or the authors' RRTtask as it ran (arms without a TCP box sample joint space; the first
+  /// propagated state dropped; arms zipped by index; the non-improving count never reset).
+  enum class TaskRrtMode { Fair, Authors };
+  TaskRrtMode task_rrt_mode = TaskRrtMode::Fair;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.

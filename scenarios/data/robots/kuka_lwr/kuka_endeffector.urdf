@@ -4,11 +4,13 @@
      (calib_kuka_arm_base_link) is the root. Joint chain, limits and the primitive collision covers
      of the arm links are the mobile file's (see its comment for how they were measured and
      checked). State: q1..q7. The tool point kuka_arm_7_point is 1.229 above the arm base with all
-     joints at 0.
+     joints at 0. The arm base is fixed here, so its lower cylinder starts at the mesh's own bottom
+     (z = 0, not 1 mm below as in the mobile file): the authors' floor (top at z = -0.001) then
+     does not touch it, as it does not touch their mesh.
  -->
 <robot name="kuka_lwr">
   <link name="calib_kuka_arm_base_link">
-    <collision><origin xyz="0 0 0.0169" rpy="0 0 0"/><geometry><cylinder radius="0.081" length="0.0358"/></geometry></collision>
+    <collision><origin xyz="0 0 0.0174" rpy="0 0 0"/><geometry><cylinder radius="0.081" length="0.0348"/></geometry></collision>
     <collision><origin xyz="0 0 0.0724" rpy="0 0 0"/><geometry><cylinder radius="0.072" length="0.0942"/></geometry></collision>
   </link>
   <link name="kuka_arm_1_link">
