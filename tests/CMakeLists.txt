@@ -82,3 +82,5 @@ add_test(NAME CMakePackage.Consumer-subdirectory
                  -DBUILD_TYPE=$<CONFIG> -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -DPIC=${CMAKE_POSITION_INDEPENDENT_CODE} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 endif()
+# Issue 11, time: timed robots, moving obstacles, time goals and the time fiber.
+fibtree_test(time_test time_test.cpp)

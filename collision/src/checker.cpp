@@ -21,6 +21,10 @@ struct CollisionContext::Scratch {
   std::vector<Eigen::Vector3d> robot_lo, robot_hi;  // per-robot world bounds
   std::vector<double> interpolated;
   std::vector<double> displacement;
+  // Moving obstacles' link poses and bounds at the time of the robot being checked.
+  std::vector<Eigen::Isometry3d> moving_poses, moving_bound_poses;
+  std::vector<Eigen::Vector3d> moving_lo, moving_hi;
+  std::vector<double> moving_state;
 };
 
 CollisionContext::CollisionContext() : scratch_(std::make_unique<Scratch>()) {}
@@ -107,18 +111,108 @@ bool fclShapesIntersect(const Shape& a, const Eigen::Isometry3d& pose_a, const S
   return fclCollide(*ga, pose_a, *gb, pose_b, request, result);
 }
 
+namespace {
+
+// The group of the component that holds storage index `axis`.
+int groupOfAxis(const spaces::Space& space, int axis) {
+  for (const auto& c : space.components())
+    if (axis >= c.offset && axis < c.offset + c.size) return c.group;
+  return 0;
+}
+
+// World bounds of a placed link (a mesh by its grown bounding box, which includes its clearance).
+void linkBounds(const Link& link, const Eigen::Isometry3d& pose, Eigen::Isometry3d& bound_pose, Eigen::Vector3d& lo,
+                Eigen::Vector3d& hi) {
+  if (link.shape.type == Shape::Type::Mesh) {
+    bound_pose = pose * Eigen::Translation3d(link.bound_centre);
+    link.bound.worldBounds(bound_pose, lo, hi);
+  } else {
+    link.shape.worldBounds(pose, lo, hi);
+  }
+}
+
+}  // namespace
+
 ValidityChecker::ValidityChecker(spaces::Space space, std::shared_ptr<const World> world,
-                                 std::vector<RobotPlacement> robots, bool check_robot_pairs)
+                                 std::vector<RobotPlacement> robots, bool check_robot_pairs, double moving_obstacle_step)
     : space_(std::move(space)), world_(std::move(world)), robots_(std::move(robots)),
       check_robot_pairs_(check_robot_pairs) {
   if (!world_) throw std::invalid_argument("ValidityChecker: world is null");
+  if (!(moving_obstacle_step >= 0.0) || !std::isfinite(moving_obstacle_step))
+    throw std::invalid_argument("ValidityChecker: moving obstacle step must be finite and >= 0");
   for (const RobotPlacement& r : robots_) {
     if (!r.model) throw std::invalid_argument("ValidityChecker: robot model is null");
     if (r.state_offset < 0 || r.state_offset >= space_.storageSize())
       throw std::invalid_argument("ValidityChecker: robot state offset outside the state");
     first_link_.push_back(link_count_);
     link_count_ += r.model->links().size();
+    time_axis_.push_back(space_.timeAxis(groupOfAxis(space_, r.state_offset)));
   }
+  for (const MovingObstacle& m : world_->moving()) {
+    std::shared_ptr<const RobotModel> model = m.model;
+    if (moving_obstacle_step > 0.0) {
+      std::vector<double> margins(model->links().size());
+      for (std::size_t l = 0; l < margins.size(); ++l) margins[l] = 0.5 * moving_obstacle_step * m.speed() * model->linkSweep(l);
+      model = std::make_shared<RobotModel>(model->inflated(margins));
+    }
+    moving_first_link_.push_back(moving_link_count_);
+    moving_link_count_ += model->links().size();
+    moving_models_.push_back(std::move(model));
+  }
+}
+
+double timeStepBound(const spaces::Space& space, double resolution_fraction) {
+  double step = 0.0;
+  for (int g = 0; g < space.groupCount(); ++g)
+    if (space.timeAxis(g) >= 0) step = std::max(step, resolution_fraction * space.groupExtents()[static_cast<std::size_t>(g)]);
+  return step;
+}
+
+bool ValidityChecker::hitsMoving(std::size_t r, double time, CollisionContext& ctx, std::string* why) const {
+  CollisionContext::Scratch& s = *ctx.scratch_;
+  const auto& moving = world_->moving();
+  if (s.moving_poses.size() != moving_link_count_) {
+    s.moving_poses.resize(moving_link_count_);
+    s.moving_bound_poses.resize(moving_link_count_);
+    s.moving_lo.resize(moving_link_count_);
+    s.moving_hi.resize(moving_link_count_);
+  }
+  const auto& links = robots_[r].model->links();
+  for (std::size_t m = 0; m < moving.size(); ++m) {
+    const RobotModel& model = *moving_models_[m];
+    const std::size_t first = moving_first_link_[m];
+    s.moving_state.resize(moving[m].start.size());
+    moving[m].stateAt(time, s.moving_state.data());
+    model.linkPoses(s.moving_state.data(), s.moving_poses.data() + first);
+    for (std::size_t j = 0; j < model.links().size(); ++j)
+      linkBounds(model.links()[j], s.moving_poses[first + j], s.moving_bound_poses[first + j], s.moving_lo[first + j],
+                 s.moving_hi[first + j]);
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const std::size_t k = first_link_[r] + i;
+      for (std::size_t j = 0; j < model.links().size(); ++j) {
+        const std::size_t o = first + j;
+        if (!overlaps(s.link_lo[k], s.link_hi[k], s.moving_lo[o], s.moving_hi[o])) continue;
+        const Link& a = links[i];
+        const Link& b = model.links()[j];
+        if (a.bound_geometry || b.bound_geometry) {
+          const bool a_box = a.bound_geometry != nullptr, b_box = b.bound_geometry != nullptr;
+          if (!shapesCollide(a_box ? a.bound : a.shape, a_box ? *a.bound_geometry : *a.geometry,
+                             a_box ? s.bound_poses[k] : s.link_poses[k], b_box ? b.bound : b.shape,
+                             b_box ? *b.bound_geometry : *b.geometry, b_box ? s.moving_bound_poses[o] : s.moving_poses[o],
+                             s.request, s.result))
+            continue;
+        }
+        if (linksHit(a.shape, *a.geometry, s.link_poses[k], b.shape, *b.geometry, s.moving_poses[o],
+                     a.clearance + b.clearance, s.request, s.result, s.distance_request, s.distance_result)) {
+          if (why)
+            *why = "robot " + std::to_string(r) + " (" + robots_[r].model->typeName() + ") hits moving obstacle " +
+                   moving[m].name + " at t = " + std::to_string(time);
+          return true;
+        }
+      }
+    }
+  }
+  return false;
 }
 
 bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::string* why) const {
@@ -172,6 +266,7 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
     }
     s.robot_lo[r] = rlo;
     s.robot_hi[r] = rhi;
+    if (time_axis_[r] >= 0 && !moving_models_.empty() && hitsMoving(r, state[time_axis_[r]], ctx, why)) return false;
   }
   if (!check_robot_pairs_) return true;
   for (std::size_t a = 0; a < robots_.size(); ++a) {
@@ -240,6 +335,7 @@ int MotionValidator::segmentCount(const double* a, const double* b, CollisionCon
 bool MotionValidator::checkMotion(const double* a, const double* b, CollisionContext& ctx) const {
   ++ctx.motion_checks;
   const spaces::Space& space = checker_->space();
+  if (!space.reachableInTime(a, b)) return false;  // the same speed along the whole segment
   if (!checker_->isValid(b, ctx)) return false;
   const int n = segmentCount(a, b, ctx);
   CollisionContext::Scratch& s = *ctx.scratch_;
@@ -269,6 +365,7 @@ namespace fibtree::collision {
 double MotionValidator::validFraction(const double* a, const double* b, CollisionContext& ctx) const {
   ++ctx.motion_checks;
   const spaces::Space& space = checker_->space();
+  if (!space.reachableInTime(a, b)) return 0.0;  // every prefix has the segment's speed
   const int n = segmentCount(a, b, ctx);
   CollisionContext::Scratch& s = *ctx.scratch_;
   s.interpolated.resize(space.storageSize());

@@ -1,5 +1,7 @@
 #include "fibtree/collision/world.hpp"
 
+#include "fibtree/collision/robot.hpp"
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -7,6 +9,8 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace fibtree::collision {
@@ -125,6 +129,29 @@ void World::addFloor(std::string name, double height, double width) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(0.0, 0.0, height - 0.05 - 0.001);
   add(std::move(name), Shape::box(Eigen::Vector3d(width, width, 0.1)), pose);
+}
+
+void MovingObstacle::stateAt(double t, double* out) const {
+  const double f = std::clamp((t - time_start) / (time_goal - time_start), 0.0, 1.0);
+  for (std::size_t i = 0; i < start.size(); ++i) out[i] = start[i] + f * (goal[i] - start[i]);
+}
+
+double MovingObstacle::speed() const {
+  double sq = 0.0;
+  for (std::size_t i = 0; i < start.size(); ++i) sq += (goal[i] - start[i]) * (goal[i] - start[i]);
+  return std::sqrt(sq) / (time_goal - time_start);
+}
+
+void World::addMoving(MovingObstacle obstacle) {
+  if (!obstacle.model) throw std::invalid_argument("moving obstacle " + obstacle.name + ": no model");
+  if (!(obstacle.time_goal > obstacle.time_start) || !std::isfinite(obstacle.time_goal - obstacle.time_start))
+    throw std::invalid_argument("moving obstacle " + obstacle.name + ": time_goal must be after time_start");
+  if (obstacle.start.size() != obstacle.goal.size() || obstacle.start.empty())
+    throw std::invalid_argument("moving obstacle " + obstacle.name + ": start and goal must have the same, non-zero size");
+  for (std::size_t i = 0; i < obstacle.start.size(); ++i)
+    if (!std::isfinite(obstacle.start[i]) || !std::isfinite(obstacle.goal[i]))
+      throw std::invalid_argument("moving obstacle " + obstacle.name + ": states must be finite");
+  moving_.push_back(std::move(obstacle));
 }
 
 }  // namespace fibtree::collision

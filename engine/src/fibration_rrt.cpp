@@ -16,6 +16,7 @@
 #include "search_trace.hpp"
 #include "section_search.hpp"
 #include "task_steering.hpp"
+#include "time_section.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -27,7 +28,9 @@ std::shared_ptr<const collision::ValidityChecker> nodeChecker(const Problem& pro
   if (margin_scale > 0.0)
     placements = collision::inflateForResolution(node.space, placements, settings.motion_resolution_fraction,
                                                  margin_scale);
-  return std::make_shared<collision::ValidityChecker>(node.space, problem.world, std::move(placements), true);
+  // Moving obstacles are grown like the robots (only timed nodes see them).
+  const double moving_step = margin_scale * collision::timeStepBound(node.space, settings.motion_resolution_fraction);
+  return std::make_shared<collision::ValidityChecker>(node.space, problem.world, std::move(placements), true, moving_step);
 }
 
 namespace {
@@ -206,7 +209,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       // The root must still end in the user's goal region: its liftable region is intersected with it.
       setup.goal = std::make_shared<LiftableGoal>(tree, i, children, goal_state, threshold,
                                                   i == 0 ? std::make_shared<ProblemGoal>(problem) : nullptr);
-    } else if (i == 0 && problem.goal_map) {
+    } else if (i == 0 && (problem.goal_map || problem.goal_time_axis >= 0)) {
       setup.goal = std::make_shared<ProblemGoal>(problem);  // the user's task goal, tested by FK
     } else if (i != 0 && tree.kindBelow(i) == FibrationKind::Partial) {
       const int child = node.children[0];  // a TCP target, not one of its IK solutions
@@ -226,6 +229,9 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     // seed 1 then went unsolved in 240 s).
     setup.shortcut_published = i != 0 && !settings.paper_defaults && settings.shortcut_child_paths &&
                                tree.node(node.parent).children.size() > 1;
+    // Below a time fiber the path's length is the time it takes (max_time x max_velocity bounds
+    // it): a wandering RRT path cannot be timed at all (docs/DESIGN.md, Time).
+    if (i != 0 && hasTimeFiber(tree, node.parent) && !settings.paper_defaults) setup.shortcut_published = true;
     setup.goal_check_partial = !settings.paper_defaults;
     if (!settings.paper_defaults && settings.block_moves > 0.0 && node.children.size() > 1) {
       for (int c : node.children) setup.move_blocks.push_back(tree.childAxesInParent(c));
@@ -241,6 +247,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
       addTaskSteering(tree, i, motion, setup);
     }
+    // Timed nodes extend forwards in time within the speed limit (spec A.7.6).
+    if (node.space.isTimed()) setup.steering = std::make_shared<TimedSteering>(setup.steering, motion, setup.range);
     if (i == 0) root_setup = setup;
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }
@@ -297,6 +305,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       const auto started_at = Clock::now();
       const bool reached = tree.kindBelow(id) == FibrationKind::Partial
                                ? PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run()
+                           : hasTimeFiber(tree, id)
+                               ? TimeSectionSearch{tree, id, planner_of(id), *children[0], ctx, &stop}.run()
                                : SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());

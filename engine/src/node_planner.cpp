@@ -12,7 +12,13 @@ namespace fibtree::engine {
 
 ProblemGoal::ProblemGoal(const Problem& problem) : problem_(problem) {}
 bool ProblemGoal::satisfied(const double* q) const { return problem_.inGoal(q); }
-void ProblemGoal::sampleGoal(spaces::Rng&, double* out) const { std::copy(problem_.goal.begin(), problem_.goal.end(), out); }
+void ProblemGoal::sampleGoal(spaces::Rng& rng, double* out) const {
+  std::copy(problem_.goal.begin(), problem_.goal.end(), out);
+  // A time goal: the goal configuration at a time uniform in the window (spec A.7.4).
+  if (problem_.goal_time_axis >= 0)
+    out[problem_.goal_time_axis] =
+        problem_.goal_time_min + rng.uniform01() * (problem_.goal_time_max - problem_.goal_time_min);
+}
 double ProblemGoal::distance(const double* q) const {
   return std::max(0.0, problem_.goalDistance(q) - problem_.goal_threshold);
 }

@@ -68,7 +68,8 @@ std::shared_ptr<const collision::ValidityChecker> plannersChecker(const Problem&
   for (double scale : {1.0, 0.5, 0.25}) {
     auto grown = std::make_shared<collision::ValidityChecker>(
         problem.space, problem.world,
-        collision::inflateForResolution(problem.space, placements, settings.motion_resolution_fraction, scale));
+        collision::inflateForResolution(problem.space, placements, settings.motion_resolution_fraction, scale), true,
+        scale * collision::timeStepBound(problem.space, settings.motion_resolution_fraction));
     if (grown->explainInvalid(problem.start.data()).empty() && grown->explainInvalid(problem.goal.data()).empty()) {
       result.margin_scale = scale;
       if (scale < 1.0)

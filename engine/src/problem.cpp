@@ -1,5 +1,6 @@
 #include "fibtree/engine/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,7 +15,25 @@ std::shared_ptr<const collision::ValidityChecker> Problem::makeChecker() const {
   return std::make_shared<collision::ValidityChecker>(space, world, std::move(placements), true);
 }
 
+double Problem::goalTimeExcess(const double* q) const {
+  if (goal_time_axis < 0) return 0.0;
+  const double t = q[goal_time_axis];
+  return std::max({0.0, goal_time_min - t, t - goal_time_max});
+}
+
+bool Problem::inGoal(const double* q) const {
+  return goalDistance(q) <= goal_threshold && goalTimeExcess(q) == 0.0;
+}
+
 double Problem::goalDistance(const double* q) const {
+  if (goal_time_axis >= 0 && !goal_map) {
+    double sq = 0.0;
+    for (int g = 0; g < space.groupCount(); ++g) {
+      const double d = space.configDistance(q, goal.data(), g);
+      sq += d * d;
+    }
+    return std::sqrt(sq) + goalTimeExcess(q);
+  }
   if (!goal_map) return space.distance(q, goal.data());
   std::vector<double> image(static_cast<std::size_t>(goal_map->childSize()));
   if (!goal_map->project(q, image.data())) return std::numeric_limits<double>::infinity();
@@ -24,7 +43,7 @@ double Problem::goalDistance(const double* q) const {
     for (std::size_t k = p; k < p + 3; ++k) d2 += (image[k] - goal_task[k]) * (image[k] - goal_task[k]);
     sum += std::sqrt(d2);
   }
-  return sum;
+  return sum + goalTimeExcess(q);
 }
 
 FibrationTree Problem::rootOnlyTree() const {
@@ -76,6 +95,12 @@ void Problem::validate() const {
       if (a < 0 || a >= space.storageSize()) throw std::invalid_argument("problem: the task goal's map reads outside the root state");
     if (!inGoal(goal.data()))
       throw std::invalid_argument("problem: the lifted goal state is not in its task goal region");
+  }
+  if (goal_time_axis >= 0) {
+    if (goal_time_axis >= space.storageSize()) throw std::invalid_argument("problem: the goal's time axis is outside the root state");
+    if (!(goal_time_min <= goal_time_max) || !std::isfinite(goal_time_min) || !std::isfinite(goal_time_max))
+      throw std::invalid_argument("problem: the goal's time window is empty or not finite");
+    if (!inGoal(goal.data())) throw std::invalid_argument("problem: the goal state is not in its time goal region");
   }
   if (tree.size() > 0 && tree.node(0).space.storageSize() != space.storageSize())
     throw std::invalid_argument("problem: the fibration tree's root does not match the root space");

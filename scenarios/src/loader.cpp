@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -122,7 +123,14 @@ fs::path resolveDataFile(const std::string& file, const std::string& data_dir, c
   return fs::absolute(fs::path(scenario), ec).parent_path() / file;
 }
 
+// URDF models loaded by one scenario, shared by every robot of the same class (meshes once).
+using UrdfCache = std::map<std::string, UrdfRobot>;
+
+void loadMovingObstacle(const Reader& o, const std::string& key, const std::string& type, collision::World& world,
+                        const std::string& data_dir, UrdfCache& cache);
+
 void loadObstacles(const Reader& root, collision::World& world, const std::string& data_dir) {
+  UrdfCache cache;
   if (!root.has("obstacles")) return;  // the original requires the key but allows it empty
   const YAML::Node obstacles = root.node()["obstacles"];
   if (!obstacles.IsMap()) root.fail("obstacles", "expected a map of obstacles");
@@ -158,7 +166,7 @@ void loadObstacles(const Reader& root, collision::World& world, const std::strin
       if (shapes.empty()) o.fail("filename", path.string() + ": the URDF has no collision geometry");
       for (auto& s : shapes) world.add(name + "/" + s.link, std::move(s.shape), at * s.pose);
     } else if (type == "robot") {
-      o.fail("type", "moving obstacles (type robot) need time-based robots, which this build does not have yet");
+      loadMovingObstacle(o, key, name, world, data_dir, cache);
     } else {
       o.fail("type", "unknown obstacle type '" + type + "' (known: floor, box, cylinder, urdf, robot)");
     }
@@ -205,15 +213,26 @@ const std::vector<UrdfClass>& urdfClasses() {
       // Task-space arms: the same chains; their TCP (kuka_arm_7_point) is what ProjectionTaskSpace maps to.
       {"KukaRobotTaskSpace", "robots/kuka_lwr/kuka_endeffector.urdf", 7, std::nullopt, {}, {}, true},
       {"MobileKukaRobotTaskSpace", "robots/kuka_lwr/kuka_endeffector_mobile.urdf", 10, -0.2, {2}, {}, true},
+      // Time-based mobile arms: the same chain with a time coordinate appended (isTimedClass).
+      {"TimeBasedMobileKukaRobotTaskSpace", "robots/kuka_lwr/kuka_endeffector_mobile.urdf", 10, -0.2, {2}, {}, true},
+      {"TimeBasedMobileKukaRobotTaskSpaceWithDynamicalConstraints", "robots/kuka_lwr/kuka_endeffector_mobile.urdf", 10,
+       -0.2, {2}, {}, true},
   };
   return classes;
 }
 
-// URDF models loaded by one scenario, shared by every robot of the same class (meshes once).
-using UrdfCache = std::map<std::string, UrdfRobot>;
 
+// The original's time-based classes: their state ends in a time coordinate (spec A.7.1).
+bool isTimedClass(const std::string& type) { return type.rfind("TimeBased", 0) == 0; }
+
+// Defaults of the original (kDefaultVMax, kDefaultTMax).
+constexpr double kDefaultMaxVelocity = 1.0;
+constexpr double kDefaultMaxTime = 20.0;
+
+// `with_time`: a time-based class gets its time coordinate (robots do; moving obstacles, whose
+// time is the world's, do not).
 AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std::string& type,
-                             const std::string& data_dir, UrdfCache& cache) {
+                             const std::string& data_dir, UrdfCache& cache, bool with_time = true) {
   std::shared_ptr<const collision::RobotModel> model;
   std::vector<double> default_lower, default_upper;
   bool yaml_limits = true;
@@ -277,6 +296,13 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
     if (!std::isfinite(upper[i] - lower[i])) r.fail("upper_limits", "the limits are too far apart (their difference overflows)");
   }
   AtomicRobot robot{key, model, model->makeSpace(lower, upper, 0), {}, {}};
+  if (with_time && isTimedClass(type)) {
+    const double max_velocity = r.number("max_velocity", kDefaultMaxVelocity);
+    if (!(max_velocity > 0)) r.fail("max_velocity", "must be > 0 (the speed limit of the robot's configuration, per second)");
+    const double max_time = r.number("max_time", kDefaultMaxTime);
+    if (!(max_time > 0)) r.fail("max_time", "must be > 0");
+    robot.space.addTime(max_time, max_velocity, 0);
+  }
   if (r.has("tcp_lower_limits") || r.has("tcp_upper_limits")) {
     robot.tcp_lower = r.numbers("tcp_lower_limits", 3);
     robot.tcp_upper = r.numbers("tcp_upper_limits", 3);
@@ -284,6 +310,31 @@ AtomicRobot buildAtomicRobot(const Reader& r, const std::string& key, const std:
       if (!(robot.tcp_lower[i] < robot.tcp_upper[i])) r.fail("tcp_upper_limits", "each upper limit must exceed its lower limit");
   }
   return robot;
+}
+
+// `type: robot`: a robot of class `type` moving from `start` at time_start to `goal` at
+// time_goal (the original's two-state path; configurations as the class's robots take them).
+void loadMovingObstacle(const Reader& o, const std::string& key, const std::string& type, collision::World& world,
+                        const std::string& data_dir, UrdfCache& cache) {
+  const AtomicRobot body = buildAtomicRobot(o, key, type, data_dir, cache, false);
+  const auto dof = static_cast<std::size_t>(body.space.dof());
+  const auto start = o.numbers("start", dof), goal = o.numbers("goal", dof);
+  const double t0 = o.number("time_start", 0.0), t1 = o.number("time_goal");
+  if (!(t1 > t0))
+    o.fail("time_goal", "must be after time_start (" + std::to_string(t0) + "): the obstacle's time interval is " +
+                            (t1 == t0 ? "zero" : "negative"));
+  collision::MovingObstacle m;
+  m.name = key;
+  m.model = body.model;
+  m.start = body.space.fromConfig(start);
+  m.goal = body.space.fromConfig(goal);
+  m.time_start = t0;
+  m.time_goal = t1;
+  try {
+    world.addMoving(std::move(m));
+  } catch (const std::invalid_argument& e) {
+    o.fail("start", e.what());
+  }
 }
 
 std::map<std::string, RobotEntry> loadRobots(const Reader& root, const std::string& data_dir) {
@@ -463,6 +514,33 @@ void addDropEdge(const Reader& root, const std::map<std::string, RobotEntry>& en
   node_of[child.key] = child_node;
 }
 
+// Projection_TimeBased: a sequential fibration from a timed robot onto the same robot without
+// its time coordinate (the fiber is time).
+void addTimeEdge(const Reader& root, const std::string& field, engine::FibrationTree& tree, int parent_node,
+                 const RobotEntry& parent, const RobotEntry& child, std::map<std::string, int>& node_of) {
+  auto fail = [&](const std::string& message) { throw ScenarioError(root.file(), field + ".connection", message); };
+  if (node_of.count(child.key)) fail("robot " + child.key + " already is a node of the tree (a cycle or a second parent)");
+  const engine::FibrationNode& node = tree.node(parent_node);
+  if (parent.composite || node.robots.size() != 1) fail("the timed robot " + parent.key + " must be a single robot");
+  if (child.composite) fail("the untimed robot " + child.key + " must be a single robot");
+  const spaces::Space& ps = parent.atomic.space;
+  const int time_axis = ps.timeAxis(0);
+  if (time_axis < 0) fail("robot " + parent.key + " (" + parent.atomic.model->typeName() + ") has no time coordinate");
+  const spaces::Space& cs = child.atomic.space;
+  if (cs.isTimed()) fail("robot " + child.key + " has a time coordinate itself");
+  auto sig = signature(ps);
+  sig.erase(sig.begin() + static_cast<std::ptrdiff_t>(ps.components().size() - 1));  // time comes last
+  if (signature(cs) != sig || cs.storageSize() != ps.storageSize() - 1 ||
+      child.atomic.model->links().size() != parent.atomic.model->links().size())
+    fail("robot " + child.key + " (" + joined(signature(cs)) + ") must be robot " + parent.key + " without its time (" +
+         joined(sig) + ")");
+  std::vector<int> axes = node.robots[0].root_axes;
+  axes.erase(axes.begin() + time_axis);
+  const int child_node = tree.addNode(child.key, {{child.key, child.atomic.model, cs, std::move(axes)}});
+  tree.connect(parent_node, child_node);
+  node_of[child.key] = child_node;
+}
+
 // ProjectionTaskSpace: a partial edge from a node of one arm onto a SphereRobot node standing for
 // the arm's TCP (forward kinematics down, inverse kinematics up).
 void addTaskEdge(const Reader& root, const std::map<std::string, RobotEntry>& entries, const std::string& field,
@@ -505,6 +583,7 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
     std::vector<std::string> children;
     const DropRule* drop = nullptr;  ///< set for the projections that drop DoFs of a robot
     std::string task_frame;          ///< set for ProjectionTaskSpace: the frame the child stands for
+    bool time = false;               ///< Projection_TimeBased: the fiber is the parent's time
   };
   std::vector<Edge> edges;
   for (auto it = projections.begin(); it != projections.end(); ++it) {
@@ -529,6 +608,12 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       e.parent = c[0];
       e.children = {c[1]};
       e.task_frame = r.has("frame") ? r.text("frame") : std::string(kTaskFrame);
+    } else if (type == "Projection_TimeBased") {
+      const auto c = r.strings("connection");
+      if (c.size() != 2) r.fail("connection", "expected [timed robot, untimed robot]");
+      e.parent = c[0];
+      e.children = {c[1]};
+      e.time = true;
     } else if (const DropRule* rule = findDropRule(type)) {
       const auto c = r.strings("connection");
       if (c.size() != 2) r.fail("connection", "expected [parent, child]");
@@ -536,7 +621,7 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       e.children = {c[1]};
       e.drop = rule;
     } else {
-      std::string known = "ProjectionMultiRobot, ProjectionSubspace, ProjectionTaskSpace";
+      std::string known = "ProjectionMultiRobot, ProjectionSubspace, ProjectionTaskSpace, Projection_TimeBased";
       for (const auto& rule : dropRules()) known += std::string(", ") + rule.name;
       r.fail("name", "projection type '" + type + "' is not supported by this build (known: " + known + ")");
     }
@@ -556,6 +641,12 @@ engine::FibrationTree loadProjections(const Reader& root, const std::map<std::st
       const int parent_node = node_of.at(e.parent);
       if (!e.task_frame.empty()) {
         addTaskEdge(root, entries, e.field, e.task_frame, tree, parent_node, parent, entries.at(e.children[0]), node_of);
+        done[i] = true;
+        progress = true;
+        continue;
+      }
+      if (e.time) {
+        addTimeEdge(root, e.field, tree, parent_node, parent, entries.at(e.children[0]), node_of);
         done[i] = true;
         progress = true;
         continue;
@@ -639,7 +730,8 @@ std::vector<double> readJointConfig(const Reader& problem, const std::string& wh
   const Reader r = problem.child(which);
   if (!problem.has(which)) problem.fail(which, "missing required field");
   const std::string type = r.has("type") ? r.text("type") : "joint";
-  if (type != "joint") r.fail("type", "unknown " + which + " type '" + type + "' (known: joint, task)");
+  if (type != "joint" && !(type == "time" && which == "goal"))
+    r.fail("type", "unknown " + which + " type '" + type + "' (known: joint, task" + (which == "goal" ? ", time)" : ")"));
   const auto config = r.numbers("config");
   if (static_cast<int>(config.size()) != p.space.dof())
     r.fail("config", "has " + std::to_string(config.size()) + " values, the root robot has " +
@@ -670,10 +762,12 @@ struct TaskTargets {
   std::vector<double> targets;                      ///< their TCP targets, 3 per arm
 };
 
-TaskTargets liftTask(const Reader& problem, const std::string& which, const Problem& p, std::uint64_t seed) {
+// `time`: the time every timed robot's lift is checked at (NaN: no time coordinates).
+TaskTargets liftTask(const Reader& problem, const std::string& which, const Problem& p, std::uint64_t seed,
+                     double time = std::numeric_limits<double>::quiet_NaN()) {
   const Reader r = problem.child(which);
   const YAML::Node node = problem.node()[which];
-  const std::set<std::string> skip{"type", "time", "threshold", "max_iterations"};
+  const std::set<std::string> skip{"type", "time", "time_window", "threshold", "max_iterations"};
   std::vector<engine::TaskArm> arms;
   TaskTargets out;
   std::vector<std::pair<int, std::vector<double>>> lifts;  // partial child node, its target
@@ -713,6 +807,8 @@ TaskTargets liftTask(const Reader& problem, const std::string& which, const Prob
   std::string last_why;
   for (int attempt = 0; attempt < attempts; ++attempt) {
     p.space.sampleUniform(rng, q.data());
+    for (int g = 0; g < p.space.groupCount(); ++g)  // checked at the time it is asked for, not a random one
+      if (const int axis = p.space.timeAxis(g); axis >= 0) q[static_cast<std::size_t>(axis)] = time;
     bool lifted = true;
     for (const auto& [child, target] : lifts) {
       const int parent = p.tree.node(child).parent;
@@ -823,20 +919,81 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
 
   if (!root.has("problem")) root.fail("problem", "missing required field");
   const Reader problem = root.child("problem");
-  const bool task_start = isTaskConfig(problem, "start"), task_goal = isTaskConfig(problem, "goal");
-  if (!task_start) p.start = readJointConfig(problem, "start", p);
-  if (!task_goal) p.goal = readJointConfig(problem, "goal", p);
   const Reader goal = problem.child("goal");
+  const bool time_goal = problem.has("goal") && goal.has("type") && goal.text("type") == "time";
+  const bool task_start = isTaskConfig(problem, "start");
+  const bool task_goal = isTaskConfig(problem, "goal") || (time_goal && !goal.has("config"));
+  // The timed robot (the first with a time coordinate): its time is the start's and the goal's.
+  int timed_group = -1;
+  for (int g = 0; g < p.space.groupCount() && timed_group < 0; ++g)
+    if (p.space.timeAxis(g) >= 0) timed_group = g;
+  const int time_axis = timed_group >= 0 ? p.space.timeAxis(timed_group) : -1;
+  if (time_goal && time_axis < 0) goal.fail("type", "a time goal needs a robot with a time coordinate (a TimeBased... robot)");
+  const double max_time = time_axis >= 0 ? p.space.upperBound(time_axis) : 0.0;
+  double start_time = std::numeric_limits<double>::quiet_NaN();
+  if (time_axis >= 0) {
+    const Reader start = problem.child("start");
+    start_time = start.number("time", 0.0);
+    if (!(start_time >= 0 && start_time <= max_time))
+      start.fail("time", "must be in [0, max_time = " + std::to_string(max_time) + "]");
+  }
+  // A time goal is checked at the end of its window: [earliest arrival, time_window[1] or max_time].
+  double window_end = max_time;
+  std::optional<double> window_begin;
+  if (time_goal && goal.has("time_window")) {
+    const auto w = goal.numbers("time_window", 2);
+    if (!(w[0] <= w[1])) goal.fail("time_window", "the window's end must not be before its beginning");
+    if (!(w[1] <= max_time)) goal.fail("time_window", "ends after max_time = " + std::to_string(max_time));
+    window_begin = w[0];
+    window_end = w[1];
+  }
+  if (!task_start) {
+    p.start = readJointConfig(problem, "start", p);
+    if (time_axis >= 0 && problem.child("start").has("time")) p.start[static_cast<std::size_t>(time_axis)] = start_time;
+  }
+  if (!task_goal) {
+    p.goal = readJointConfig(problem, "goal", p);
+    if (time_goal) p.goal[static_cast<std::size_t>(time_axis)] = window_end;
+  }
   p.goal_threshold = goal.number("threshold", 0.0);
   if (!(p.goal_threshold >= 0)) goal.fail("threshold", "must be >= 0");
   loadPlannerSettings(root, p);
   p.tree = loadProjections(root, entries, p, root_key);
-  if (task_start) p.start = liftTask(problem, "start", p, 1).state;
+  if (task_start) p.start = liftTask(problem, "start", p, 1, start_time).state;
   if (task_goal) {
-    TaskTargets lifted = liftTask(problem, "goal", p, 2);
+    TaskTargets lifted = liftTask(problem, "goal", p, 2, window_end);
     p.goal = std::move(lifted.state);
     p.goal_map = std::move(lifted.map);
     p.goal_task = std::move(lifted.targets);
+  }
+  if (time_goal) {
+    // The earliest arrival, a lower bound: the distance to the goal region (configuration, or
+    // TCPs, less the threshold) at full speed, a TCP moving at most `sweep` per unit of
+    // configuration (RobotModel::linkSweep).
+    const double v_max = p.space.maxVelocity(timed_group);
+    const double t_start = p.start[static_cast<std::size_t>(time_axis)];
+    double distance = 0.0, per_config = 1.0;
+    if (p.goal_map) {
+      p.goal_time_axis = -1;  // goalDistance without the window
+      distance = p.goalDistance(p.start.data());
+      const auto& model = *p.robots[static_cast<std::size_t>(timed_group)].model;
+      per_config = 0.0;
+      for (std::size_t l = 0; l < model.links().size(); ++l) per_config = std::max(per_config, model.linkSweep(l));
+    } else {
+      distance = p.space.configDistance(p.start.data(), p.goal.data(), timed_group);
+    }
+    const double earliest = t_start + std::max(0.0, distance - p.goal_threshold) / (v_max * std::max(per_config, 1e-12));
+    if (window_end < earliest) {
+      const std::string why = "the goal's time window ends at " + std::to_string(window_end) +
+                              " s, before the earliest arrival at " + std::to_string(earliest) + " s (distance " +
+                              std::to_string(distance) + " to the goal, less its threshold, at max_velocity " +
+                              std::to_string(v_max) + ")";
+      if (goal.has("time_window")) goal.fail("time_window", why);
+      root.fail("robots." + p.robots[static_cast<std::size_t>(timed_group)].name + ".max_time", why);
+    }
+    p.goal_time_axis = time_axis;
+    p.goal_time_min = std::max(earliest, window_begin.value_or(earliest));
+    p.goal_time_max = window_end;
   }
 
   // Start and goal must be valid states: name the field and what is wrong.

@@ -101,6 +101,76 @@ Space& Space::addReal(std::span<const double> lower, std::span<const double> upp
   return *this;
 }
 
+Space& Space::addTime(double max_time, double max_velocity, int group) {
+  if (!(max_time > 0.0) || !std::isfinite(max_time)) throw SpaceError("time component: max_time must be finite and > 0");
+  if (!(max_velocity > 0.0) || !std::isfinite(max_velocity))
+    throw SpaceError("time component: max_velocity must be finite and > 0");
+  if (timeAxis(group) >= 0) throw SpaceError("time component: the group already has a time coordinate");
+  Component c{ComponentKind::Real, storage_, 1, 1, group};
+  c.time = true;
+  c.max_velocity = max_velocity;
+  components_.push_back(c);
+  curves_.push_back(nullptr);
+  lower_.push_back(0.0);
+  upper_.push_back(max_time);
+  finish();
+  return *this;
+}
+
+int Space::timeAxis(int group) const {
+  for (const Component& c : components_)
+    if (c.time && c.group == group) return c.offset;
+  return -1;
+}
+
+double Space::maxVelocity(int group) const {
+  for (const Component& c : components_)
+    if (c.time && c.group == group) return c.max_velocity;
+  return 0.0;
+}
+
+double Space::configDistance(const double* a, const double* b, int group) const {
+  double sq = 0.0;
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
+    if (c.group != group || c.time) continue;
+    const double* pa = a + c.offset;
+    const double* pb = b + c.offset;
+    switch (c.kind) {
+      case ComponentKind::Real:
+      case ComponentKind::ReedsShepp:  // x, y and yaw as stored, the yaw wrapped
+        for (int i = 0; i < c.size; ++i) {
+          const double d = c.kind == ComponentKind::ReedsShepp && i == 2 ? angleBetween(pa[i], pb[i]) : pa[i] - pb[i];
+          sq += d * d;
+        }
+        break;
+      case ComponentKind::SO2: {
+        const double d = angleBetween(pa[0], pb[0]);
+        sq += d * d;
+        break;
+      }
+      case ComponentKind::SO3: {
+        const double d = quaternionAngle(pa, pb);
+        sq += d * d;
+        break;
+      }
+    }
+  }
+  return std::sqrt(sq);
+}
+
+bool Space::reachableInTime(const double* a, const double* b) const {
+  if (!timed_) return true;
+  for (const Component& c : components_) {
+    if (!c.time) continue;
+    const double dt = b[c.offset] - a[c.offset];
+    if (!(dt >= 0.0)) return false;
+    const double move = configDistance(a, b, c.group);
+    if (move > c.max_velocity * dt * (1.0 + 1e-9) + 1e-12) return false;
+  }
+  return true;
+}
+
 Space& Space::addSO2(int group) {
   components_.push_back({ComponentKind::SO2, storage_, 1, 1, group});
   curves_.push_back(nullptr);
@@ -185,8 +255,10 @@ void Space::finish() {
   dof_ = 0;
   group_count_ = 0;
   all_real_ = true;
+  timed_ = false;
   euclidean_axes_.clear();
   for (const Component& c : components_) {
+    timed_ = timed_ || c.time;
     storage_ = std::max(storage_, c.offset + c.size);
     dof_ += c.dof;
     group_count_ = std::max(group_count_, c.group + 1);
@@ -544,7 +616,12 @@ std::string Space::describe() const {
     const Component& c = components_[i];
     if (i) out << " x ";
     switch (c.kind) {
-      case ComponentKind::Real: out << "R^" << c.size; break;
+      case ComponentKind::Real:
+        if (c.time)
+          out << "T[v<=" << c.max_velocity << "]";
+        else
+          out << "R^" << c.size;
+        break;
       case ComponentKind::SO2: out << "SO(2)"; break;
       case ComponentKind::SO3: out << "SO(3)"; break;
       case ComponentKind::ReedsShepp: {

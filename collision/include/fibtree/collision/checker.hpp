@@ -61,10 +61,15 @@ class CollisionContext {
 class ValidityChecker {
  public:
   /// `space` is the state space the states live in; robot r's coordinates start at its offset.
+  /// A robot whose group in `space` has a time coordinate also checks the world's moving
+  /// obstacles, placed at that time; the others see the static obstacles only. The moving
+  /// obstacles are grown to cover their motion over `moving_obstacle_step` seconds (half of it
+  /// each way, as inflateForResolution grows robots), 0 for their true shapes.
   ValidityChecker(spaces::Space space, std::shared_ptr<const World> world, std::vector<RobotPlacement> robots,
-                  bool check_robot_pairs = true);
+                  bool check_robot_pairs = true, double moving_obstacle_step = 0.0);
 
-  /// Bounds, finite values, each robot against every obstacle, and every pair of robots.
+  /// Bounds, finite values, each robot against every obstacle (moving ones at the robot's time),
+  /// and every pair of robots.
   bool isValid(const double* state, CollisionContext& ctx) const;
   /// The first reason a state is invalid, for messages ("robot 1 hits obstacle Wall3").
   std::string explainInvalid(const double* state) const;
@@ -76,13 +81,25 @@ class ValidityChecker {
  private:
   bool check(const double* state, CollisionContext& ctx, std::string* why) const;
 
+  bool hitsMoving(std::size_t robot, double time, CollisionContext& ctx, std::string* why) const;
+
   spaces::Space space_;
   std::shared_ptr<const World> world_;
   std::vector<RobotPlacement> robots_;
   std::vector<std::size_t> first_link_;  ///< index of robot r's first link in the pose scratch
   std::size_t link_count_ = 0;
   bool check_robot_pairs_;
+  std::vector<int> time_axis_;  ///< per robot: storage index of its time, -1 when untimed
+  /// The world's moving obstacles, as checked (grown by moving_obstacle_step when it is > 0).
+  std::vector<std::shared_ptr<const RobotModel>> moving_models_;
+  std::vector<std::size_t> moving_first_link_;
+  std::size_t moving_link_count_ = 0;
 };
+
+/// The longest time one checked step of a MotionValidator with `resolution_fraction` can span in
+/// `space` (a time coordinate is part of its group's displacement): the step to grow moving
+/// obstacles by. 0 when the space has no time.
+double timeStepBound(const spaces::Space& space, double resolution_fraction);
 
 /// Safety margins that make discrete motion checks continuous: a robot whose group moves at most
 /// `resolution_fraction` x its extent between two checked states has no point that moves more than
@@ -103,7 +120,8 @@ class MotionValidator {
   MotionValidator(std::shared_ptr<const ValidityChecker> checker, double resolution_fraction = 0.001);
 
   /// True when every checked state of the segment a -> b is valid; `a` is assumed valid. False
-  /// as well when ctx.interrupt fires first.
+  /// as well when ctx.interrupt fires first, and when a timed robot would go back in time or
+  /// faster than its speed limit (spaces::Space::reachableInTime).
   bool checkMotion(const double* a, const double* b, CollisionContext& ctx) const;
   /// Walks a -> b from `a` in order and returns the largest fraction up to which every checked
   /// state is valid (1 when the whole segment is); `a` is assumed valid.

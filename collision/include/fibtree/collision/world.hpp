@@ -50,6 +50,23 @@ struct Obstacle {
   Eigen::Vector3d aabb_lo, aabb_hi;  ///< world bounds, for the broadphase
 };
 
+class RobotModel;
+
+/// A robot of the world that moves on its own (the original's obstacles of `type: robot`): its
+/// state goes along the straight line from `start` to `goal` (each number linearly, angles
+/// included, as the original interpolates) over [time_start, time_goal], and stays at the end
+/// states outside that interval. Only robots with a time coordinate see it (at their state's time).
+struct MovingObstacle {
+  std::string name;
+  std::shared_ptr<const RobotModel> model;
+  std::vector<double> start, goal;  ///< states of `model` (its storage layout)
+  double time_start = 0.0, time_goal = 0.0;
+  /// The obstacle's state at time t (clamped to the interval).
+  void stateAt(double t, double* out) const;
+  /// Euclidean speed of its state (per second) while it moves.
+  double speed() const;
+};
+
 class World {
  public:
   /// Adds an obstacle and builds its FCL geometry.
@@ -57,9 +74,14 @@ class World {
   /// The original schema's floor: a width x width x 0.1 slab whose top is 1 mm below `height`.
   void addFloor(std::string name, double height, double width);
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  /// Adds a moving obstacle; throws std::invalid_argument when the interval is empty or
+  /// reversed, or the states do not fit the model.
+  void addMoving(MovingObstacle obstacle);
+  const std::vector<MovingObstacle>& moving() const { return moving_; }
 
  private:
   std::vector<Obstacle> obstacles_;
+  std::vector<MovingObstacle> moving_;
 };
 
 }  // namespace fibtree::collision

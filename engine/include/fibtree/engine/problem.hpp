@@ -54,10 +54,22 @@ struct Problem {
   std::shared_ptr<const PartialMap> goal_map;
   std::vector<double> goal_task;
 
-  /// How far a root state is from the goal: the metric distance to `goal`, or for a task goal the
-  /// summed TCP distance to goal_task (infinite when the state has no image).
+  // Time goals (`goal.type: time`): when goal_time_axis >= 0, the goal region is the set of
+  // root states within goal_threshold of `goal` in configuration (Euclidean over every
+  // coordinate but time, Space::configDistance), or of goal_task when goal_map is set (TCP
+  // targets), reached at a time (the state's coordinate goal_time_axis) in
+  // [goal_time_min, goal_time_max]. `goal` is one member of it.
+  int goal_time_axis = -1;
+  double goal_time_min = 0.0, goal_time_max = 0.0;
+
+  /// How far a root state is from the goal: the metric distance to `goal`, for a task goal the
+  /// summed TCP distance to goal_task (infinite when the state has no image), for a time goal
+  /// the configuration distance plus how far its time lies outside the window.
   double goalDistance(const double* q) const;
-  bool inGoal(const double* q) const { return goalDistance(q) <= goal_threshold; }
+  /// Within goal_threshold, and for a time goal inside the time window.
+  bool inGoal(const double* q) const;
+  /// For time goals: how far the state's time lies outside [goal_time_min, goal_time_max] (0 inside).
+  double goalTimeExcess(const double* q) const;
 
   /// The validity checker for the root space (all robots, pairwise contacts on): exact geometry.
   std::shared_ptr<const collision::ValidityChecker> makeChecker() const;

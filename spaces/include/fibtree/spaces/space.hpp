@@ -41,6 +41,10 @@ struct Component {
   int size = 0;     ///< storage length
   int dof = 0;      ///< degrees of freedom
   int group = 0;    ///< which robot (or other user-defined block) owns the component
+  /// A time coordinate (a bounded R^1 in [0, max_time] tagged as time, see Space::addTime): it
+  /// only moves forward, and its group's other coordinates move at most max_velocity per second.
+  bool time = false;
+  double max_velocity = 0.0;  ///< time components only
 };
 
 /// Thrown for contract violations when building or using a space (bad bounds, wrong lengths).
@@ -61,6 +65,10 @@ class Space {
   /// Appends a Reeds-Shepp car: (x, y) bounded, yaw in [-pi, pi], curves of `turning_radius`.
   Space& addReedsShepp(std::span<const double> lower_xy, std::span<const double> upper_xy, double turning_radius,
                        int group = 0);
+  /// Appends a time coordinate in [0, max_time] for `group`: states of the group are reachable
+  /// from each other only forwards in time and at most `max_velocity` fast (configDistance per
+  /// second). Storage 1, a Real axis for metric, sampling and interpolation. One per group.
+  Space& addTime(double max_time, double max_velocity, int group = 0);
   /// Appends all components of `other`, shifting its groups by `group_offset`.
   Space& append(const Space& other, int group_offset = 0);
   Space& setMetric(Metric metric);
@@ -81,6 +89,20 @@ class Space {
   /// Lower/upper bound of storage axis i (Real axes only; angles report [-pi, pi], quaternions [-1, 1]).
   double lowerBound(int axis) const { return lower_[axis]; }
   double upperBound(int axis) const { return upper_[axis]; }
+
+  // ---- time -----------------------------------------------------------------------------------
+  /// True when some group has a time coordinate.
+  bool isTimed() const { return timed_; }
+  /// Storage index of `group`'s time coordinate, -1 when it has none.
+  int timeAxis(int group) const;
+  /// The speed limit of `group` (0 when it has no time coordinate).
+  double maxVelocity(int group) const;
+  /// Euclidean displacement of `group`'s coordinates other than time (angles by their wrapped
+  /// difference, rotations by angle): the distance the speed limit applies to.
+  double configDistance(const double* a, const double* b, int group) const;
+  /// True when every timed group gets from a to b forwards in time within its speed limit
+  /// (configDistance <= max_velocity * dt, with a relative slack of 1e-9; dt = 0 only standing still).
+  bool reachableInTime(const double* a, const double* b) const;
 
   // ---- metric ---------------------------------------------------------------------------------
   double distance(const double* a, const double* b) const;
@@ -127,6 +149,7 @@ class Space {
   int storage_ = 0;
   int group_count_ = 0;
   bool all_real_ = true;
+  bool timed_ = false;
   double max_extent_ = 0.0;
 };
 

@@ -1,0 +1,158 @@
+#include "time_section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace fibtree::engine::detail {
+
+namespace {
+
+// The group owning storage axis `axis`.
+int groupOf(const spaces::Space& space, int axis) {
+  for (const auto& c : space.components())
+    if (axis >= c.offset && axis < c.offset + c.size) return c.group;
+  return -1;
+}
+
+// Time a timed state needs at full speed to reach `to` from `from`, over every timed group.
+double fullSpeedTime(const spaces::Space& space, const double* from, const double* to) {
+  double dt = 0.0;
+  for (int g = 0; g < space.groupCount(); ++g)
+    if (space.timeAxis(g) >= 0) dt = std::max(dt, space.configDistance(from, to, g) / space.maxVelocity(g));
+  return dt;
+}
+
+void setTimes(const spaces::Space& space, double t, double* q) {
+  for (int g = 0; g < space.groupCount(); ++g)
+    if (const int axis = space.timeAxis(g); axis >= 0) q[axis] = t;
+}
+
+double timeOf(const spaces::Space& space, const double* q) {
+  for (int g = 0; g < space.groupCount(); ++g)
+    if (const int axis = space.timeAxis(g); axis >= 0) return q[axis];
+  return 0.0;
+}
+
+}  // namespace
+
+bool hasTimeFiber(const FibrationTree& tree, int node) {
+  if (tree.kindBelow(node) != FibrationKind::Sequential) return false;
+  const auto& fiber = tree.fiberAxes(node);
+  const spaces::Space& space = tree.node(node).space;
+  return fiber.size() == 1 && space.timeAxis(groupOf(space, fiber[0])) == fiber[0];
+}
+
+bool TimeSectionSearch::run() {
+  if (planner.solved()) return true;
+  const PathSnapshot* base = child.solution();
+  if (!base || base->states.empty()) return false;
+  const spaces::Space& space = planner.space();
+  const int child_id = tree.node(node).children[0];
+  const double t_max = space.upperBound(tree.fiberAxes(node)[0]);
+  const auto n = static_cast<std::size_t>(space.storageSize());
+  // Waypoints: the base path lifted into the node (times set as it goes), then the goal's configuration.
+  std::vector<std::vector<double>> waypoints;
+  // Long segments are cut so that the robot can stop and wait part of the way along.
+  const spaces::Space& base_space = child.space();
+  std::vector<double> cut(static_cast<std::size_t>(base_space.storageSize()));
+  for (std::size_t k = 1; k < base->states.size(); ++k) {
+    const double* a = base->states[k - 1].data();
+    const double* b = base->states[k].data();
+    const int pieces = std::max(1, static_cast<int>(std::ceil(base_space.distance(a, b) / settings.max_piece)));
+    for (int j = 1; j <= pieces; ++j) {
+      base_space.interpolate(a, b, static_cast<double>(j) / pieces, cut.data());
+      std::vector<double> q = planner.setup().start;
+      tree.insert(child_id, cut.data(), q.data());
+      waypoints.push_back(std::move(q));
+    }
+  }
+  spaces::Rng goal_rng(0x7173);
+  std::vector<double> goal(n);
+  std::vector<double> goal_times;  // the region's times, tried in order for the last segment
+  for (int k = 0; k < settings.goal_time_tries; ++k) {
+    planner.setup().goal->sampleGoal(goal_rng, goal.data());
+    goal_times.push_back(timeOf(space, goal.data()));
+  }
+  std::sort(goal_times.begin(), goal_times.end());
+  waypoints.push_back(goal);
+
+  // Depth-first search over (next waypoint, time): moving on at full speed first, else waiting
+  // `wait` seconds in place; (waypoint, wait slot) pairs are visited once, so the search ends.
+  struct Open {
+    VertexId vertex;
+    std::size_t next;
+  };
+  std::vector<Open> open{{0, 0}};
+  std::set<std::pair<std::size_t, long>> seen;
+  std::vector<double> target(n);
+  while (!open.empty()) {
+    if (stop && stop->stopRequested()) return false;
+    const Open o = open.back();
+    open.pop_back();
+    const double* here = planner.store().state(o.vertex);
+    const double t_here = timeOf(space, here);
+    if (!seen.insert({o.next, std::lround(std::floor(t_here / settings.wait))}).second) continue;
+    // Wait first onto the stack, so that moving on is tried first.
+    if (t_here + settings.wait <= t_max) {
+      target.assign(here, here + n);
+      setTimes(space, t_here + settings.wait, target.data());
+      bool reached = false;
+      std::size_t valid = 0;
+      const VertexId end = planner.addChain(o.vertex, {target}, ctx, &reached, &valid, stop);
+      if (reached) return true;
+      if (valid == 1) open.push_back({end, o.next});
+      here = planner.store().state(o.vertex);  // the store may have grown
+    }
+    const bool last = o.next + 1 == waypoints.size();
+    target = waypoints[o.next];
+    const double t_fast = t_here + fullSpeedTime(space, here, target.data()) * (1.0 + 1e-6);
+    std::vector<double> times{t_fast};
+    if (last) {
+      times.clear();
+      for (double t : goal_times) times.push_back(std::max(t_fast, t));
+    }
+    for (double t : times) {
+      if (t > t_max) continue;
+      setTimes(space, t, target.data());
+      bool reached = false;
+      std::size_t valid = 0;
+      const VertexId end = planner.addChain(o.vertex, {target}, ctx, &reached, &valid, stop);
+      if (reached) return true;
+      if (valid == 1 && !last) {
+        open.push_back({end, o.next + 1});
+        break;
+      }
+    }
+  }
+  return planner.solved();
+}
+
+TimedSteering::TimedSteering(std::shared_ptr<const Steering> inner, std::shared_ptr<const collision::MotionValidator> motion,
+                             double range, double slack)
+    : inner_(std::move(inner)), motion_(std::move(motion)), range_(range), slack_(slack) {}
+
+void TimedSteering::steer(const double* from, const double* to, collision::CollisionContext& ctx,
+                          std::vector<double>& out) const {
+  const spaces::Space& space = motion_->checker().space();
+  const auto n = static_cast<std::size_t>(space.storageSize());
+  std::vector<double> target(to, to + n);
+  if (!inner_) {  // a straight segment of at most `range` (in the configuration, time follows)
+    const double d = space.distance(from, to);
+    if (d > range_) space.interpolate(from, to, range_ / d, target.data());
+  }
+  for (int g = 0; g < space.groupCount(); ++g) {
+    const int axis = space.timeAxis(g);
+    if (axis < 0) continue;
+    const double needed = from[axis] + slack_ * space.configDistance(from, target.data(), g) / space.maxVelocity(g);
+    target[static_cast<std::size_t>(axis)] = std::min(std::max(target[static_cast<std::size_t>(axis)], needed),
+                                                      space.upperBound(axis));
+  }
+  if (inner_) {
+    inner_->steer(from, target.data(), ctx, out);
+    return;
+  }
+  if (motion_->checkMotion(from, target.data(), ctx)) out.insert(out.end(), target.begin(), target.end());
+}
+
+}  // namespace fibtree::engine::detail

@@ -1,0 +1,310 @@
+// Time as a coordinate (issue 11 item 3): the speed limit and waiting, moving obstacles seen
+// only by timed robots, time goals, the time fiber's section search, checkPath's time rules, the
+// loader's time fields and their bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "fibtree/collision/checker.hpp"
+#include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "fibtree/scenarios/loader.hpp"
+#include "test_seed.hpp"
+
+namespace fs = std::filesystem;
+using namespace fibtree;
+
+namespace {
+
+// A sphere robot on R^3 (+ time when timed).
+spaces::Space sphereSpace(bool timed, double v_max = 1.0, double t_max = 20.0) {
+  const double lo[] = {-5, -5, -1}, hi[] = {5, 5, 1};
+  spaces::Space s = spaces::Space::realVector(lo, hi);
+  if (timed) s.addTime(t_max, v_max, 0);
+  return s;
+}
+
+std::shared_ptr<const collision::RobotModel> sphere(double r) {
+  return std::make_shared<const collision::RobotModel>(collision::makeSphereRobot(r));
+}
+
+// A sphere of radius 0.5 crossing x = 2 along y: from y = -3 at t = 0 to y = 3 at t = 4.
+std::shared_ptr<collision::World> crossingWorld() {
+  auto world = std::make_shared<collision::World>();
+  collision::MovingObstacle m;
+  m.name = "Crosser";
+  m.model = sphere(0.5);
+  m.start = {2, -3, 0};
+  m.goal = {2, 3, 0};
+  m.time_start = 0;
+  m.time_goal = 4;
+  world->addMoving(m);
+  return world;
+}
+
+}  // namespace
+
+TEST(TimeSpace, ReachabilityTruthTable) {
+  const spaces::Space s = sphereSpace(true, 2.0);
+  auto reach = [&](std::vector<double> a, std::vector<double> b) { return s.reachableInTime(a.data(), b.data()); };
+  EXPECT_TRUE(reach({0, 0, 0, 1}, {0, 0, 0, 1}));    // standing still at one time
+  EXPECT_FALSE(reach({0, 0, 0, 1}, {0.1, 0, 0, 1})); // moving without time passing
+  EXPECT_FALSE(reach({0, 0, 0, 2}, {0, 0, 0, 1}));   // back in time, even standing still
+  EXPECT_TRUE(reach({0, 0, 0, 1}, {0, 0, 0, 3}));    // waiting
+  EXPECT_TRUE(reach({0, 0, 0, 0}, {2, 0, 0, 1}));    // exactly at the limit
+  EXPECT_TRUE(reach({0, 0, 0, 0}, {3, 4, 0, 2.5}));  // Euclidean: 5 in 2.5 s
+  EXPECT_FALSE(reach({0, 0, 0, 0}, {3, 4, 0, 2.49}));
+  EXPECT_FALSE(reach({0, 0, 0, 0}, {2.001, 0, 0, 1}));
+  EXPECT_EQ(s.timeAxis(0), 3);
+  EXPECT_DOUBLE_EQ(s.maxVelocity(0), 2.0);
+  EXPECT_DOUBLE_EQ(s.configDistance(std::vector<double>{0, 0, 0, 0}.data(), std::vector<double>{3, 4, 0, 9}.data(), 0), 5.0);
+  EXPECT_TRUE(s.isTimed());
+  EXPECT_FALSE(sphereSpace(false).isTimed());
+  EXPECT_THROW(spaces::Space().addTime(20, 0.0), spaces::SpaceError);
+  EXPECT_THROW(spaces::Space().addTime(20, -1.0), spaces::SpaceError);
+  EXPECT_THROW(spaces::Space().addTime(0.0, 1.0), spaces::SpaceError);
+}
+
+TEST(TimeSpace, AngleDisplacementIsWrapped) {
+  spaces::Space s;
+  s.addSO2().addTime(10, 1.0, 0);
+  const double a[] = {3.1, 0.0}, b[] = {-3.1, 0.1};  // 0.083 rad apart the short way
+  EXPECT_TRUE(s.reachableInTime(a, b));
+}
+
+TEST(MovingObstacle, PoseIsClampedAndLinear) {
+  collision::MovingObstacle m;
+  m.model = sphere(0.1);
+  m.start = {0, 0, 0};
+  m.goal = {20, -10, 2};
+  m.time_start = 0;
+  m.time_goal = 20;
+  double q[3];
+  const std::vector<std::pair<double, std::vector<double>>> expected = {
+      {-1, {0, 0, 0}}, {0, {0, 0, 0}}, {10, {10, -5, 1}}, {20, {20, -10, 2}}, {25, {20, -10, 2}}};
+  for (const auto& [t, want] : expected) {
+    m.stateAt(t, q);
+    for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(q[i], want[static_cast<std::size_t>(i)]) << "t = " << t;
+  }
+  collision::World w;
+  m.time_goal = 0;
+  EXPECT_THROW(w.addMoving(m), std::invalid_argument);
+  m.time_goal = -1;
+  EXPECT_THROW(w.addMoving(m), std::invalid_argument);
+}
+
+TEST(MovingObstacle, HitsATimedRobotAtTimeTAndNotAtTPlusDt) {
+  const auto world = crossingWorld();
+  const collision::ValidityChecker timed(sphereSpace(true), world, {{sphere(0.2), 0}});
+  collision::CollisionContext ctx;
+  // The crosser is at (2, 0) at t = 2: radius 0.5 + 0.2.
+  const double at_t[] = {2, 0, 0, 2.0};
+  const double later[] = {2, 0, 0, 2.5};   // the crosser is at y = 0.75 > 0.7
+  const double earlier[] = {2, 0, 0, 1.5};  // y = -0.75
+  EXPECT_FALSE(timed.isValid(at_t, ctx));
+  EXPECT_NE(timed.explainInvalid(at_t).find("moving obstacle Crosser"), std::string::npos);
+  EXPECT_TRUE(timed.isValid(later, ctx));
+  EXPECT_TRUE(timed.isValid(earlier, ctx));
+  // An untimed robot sees the static world only (spec A.7.3).
+  const collision::ValidityChecker untimed(sphereSpace(false), world, {{sphere(0.2), 0}});
+  EXPECT_TRUE(untimed.isValid(at_t, ctx));
+}
+
+TEST(MovingObstacle, GrownForTheCheckStep) {
+  // Grown by half the crosser's motion over 0.2 s (speed 1.5: 0.15), it reaches 0.7 + 0.15.
+  const auto world = crossingWorld();
+  const collision::ValidityChecker grown(sphereSpace(true), world, {{sphere(0.2), 0}}, true, 0.2);
+  collision::CollisionContext ctx;
+  const double near[] = {2, 0, 0, 2.5};  // crosser at y = 0.75: 0.75 < 0.85
+  const double far[] = {2, 0, 0, 2.65};  // y = 0.975
+  EXPECT_FALSE(grown.isValid(near, ctx));
+  EXPECT_TRUE(grown.isValid(far, ctx));
+  EXPECT_GT(collision::timeStepBound(sphereSpace(true), 0.001), 0.0);
+  EXPECT_EQ(collision::timeStepBound(sphereSpace(false), 0.001), 0.0);
+}
+
+TEST(TimedMotion, SpeedLimitAndWaiting) {
+  auto checker = std::make_shared<const collision::ValidityChecker>(sphereSpace(true), std::make_shared<collision::World>(),
+                                                                    std::vector<collision::RobotPlacement>{{sphere(0.2), 0}});
+  const collision::MotionValidator motion(checker);
+  collision::CollisionContext ctx;
+  const double a[] = {0, 0, 0, 1};
+  const double too_fast[] = {3, 0, 0, 2};
+  const double slow[] = {3, 0, 0, 5};
+  const double wait[] = {0, 0, 0, 7};
+  const double back[] = {0, 0, 0, 0.5};
+  EXPECT_FALSE(motion.checkMotion(a, too_fast, ctx));
+  EXPECT_EQ(motion.validFraction(a, too_fast, ctx), 0.0);
+  EXPECT_TRUE(motion.checkMotion(a, slow, ctx));
+  EXPECT_TRUE(motion.checkMotion(a, wait, ctx));
+  EXPECT_FALSE(motion.checkMotion(a, back, ctx));
+}
+
+namespace {
+
+// A timed sphere from (0, 0) to (4, 0) whose straight run at full speed meets the crosser at
+// x = 2 at t = 2: it must wait (or go slower). Tree: timed root over its untimed configuration.
+engine::Problem crossingProblem() {
+  engine::Problem p;
+  p.name = "crossing-in-time";
+  p.space = sphereSpace(true);
+  p.world = crossingWorld();
+  p.robots.push_back({"Timed", sphere(0.2), sphereSpace(true), 0, 0});
+  p.start = {0, 0, 0, 0};
+  p.goal = {4, 0, 0, 20};
+  p.goal_threshold = 0.05;
+  p.goal_time_axis = 3;
+  p.goal_time_min = 4.0;
+  p.goal_time_max = 20.0;
+  engine::FibrationTree tree;
+  tree.addNode("Timed", {{"Timed", p.robots[0].model, sphereSpace(true), {0, 1, 2, 3}}});
+  tree.connect(0, tree.addNode("Path", {{"Path", p.robots[0].model, sphereSpace(false), {0, 1, 2}}}));
+  tree.finish(p.space.metric());
+  p.tree = tree;
+  return p;
+}
+
+}  // namespace
+
+TEST(TimeGoal, WindowAndConfigurationThreshold) {
+  const engine::Problem p = crossingProblem();
+  EXPECT_NO_THROW(p.validate());
+  const double inside[] = {4.03, 0, 0, 10};
+  const double too_early[] = {4, 0, 0, 3.9};
+  const double too_far[] = {4.1, 0, 0, 10};
+  EXPECT_TRUE(p.inGoal(inside));
+  EXPECT_FALSE(p.inGoal(too_early));
+  EXPECT_NEAR(p.goalTimeExcess(too_early), 0.1, 1e-12);
+  EXPECT_FALSE(p.inGoal(too_far));
+}
+
+TEST(TimeSection, WaitsForTheCrosserAndPassesTheCheck) {
+  const engine::Problem p = crossingProblem();
+  engine::PlannerSettings settings;
+  settings.seed = fibtree::testing::testSeed(3);
+  settings.threads = 1;
+  settings.time_limit_s = 20;
+  const engine::Result r = engine::solve(p, settings);
+  ASSERT_EQ(r.status, engine::Status::Exact) << r.message;
+  const engine::PathCheck check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
+  // Never faster than the limit, never back in time (checked independently of checkPath).
+  for (std::size_t k = 1; k < r.path.size(); ++k) {
+    const auto& a = r.path[k - 1];
+    const auto& b = r.path[k];
+    EXPECT_GE(b[3], a[3]);
+    EXPECT_LE(std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]), (b[3] - a[3]) * (1 + 1e-9) + 1e-12);
+  }
+  // The same path run at full speed from the start meets the crosser or breaks the limit.
+  std::vector<std::vector<double>> rushed = r.path;
+  double t = 0.0;
+  for (std::size_t k = 1; k < rushed.size(); ++k) {
+    t += std::hypot(rushed[k][0] - rushed[k - 1][0], rushed[k][1] - rushed[k - 1][1], rushed[k][2] - rushed[k - 1][2]) * 0.5;
+    rushed[k][3] = t;
+  }
+  EXPECT_FALSE(engine::checkPath(p, rushed).valid);
+}
+
+TEST(PathCheck, TimeRulesAndMovingObstacles) {
+  const engine::Problem p = crossingProblem();
+  // Straight through at full speed: meets the crosser at x = 2, t = 2.
+  const std::vector<std::vector<double>> straight = {{0, 0, 0, 0}, {4, 0, 0, 4}};
+  auto c = engine::checkPath(p, straight);
+  EXPECT_FALSE(c.valid);
+  EXPECT_NE(c.reason.find("moving obstacle"), std::string::npos) << c.reason;
+  // Waiting at x = 1 until the crosser has passed, then on.
+  const std::vector<std::vector<double>> waits = {{0, 0, 0, 0}, {1, 0, 0, 1}, {1, 0, 0, 3.5}, {4, 0, 0, 6.5}};
+  c = engine::checkPath(p, waits);
+  EXPECT_TRUE(c.valid) << c.reason;
+  const std::vector<std::vector<double>> fast = {{0, 0, 0, 0}, {1, 0, 0, 1}, {1, 0, 0, 3.5}, {4, 0, 0, 5.0}};
+  c = engine::checkPath(p, fast);
+  EXPECT_FALSE(c.valid);
+  EXPECT_NE(c.reason.find("faster than its max_velocity"), std::string::npos) << c.reason;
+  const std::vector<std::vector<double>> back = {{0, 0, 0, 0}, {1, 0, 0, 3.5}, {1, 0, 0, 3.0}, {4, 0, 0, 6.5}};
+  c = engine::checkPath(p, back);
+  EXPECT_FALSE(c.valid);
+  EXPECT_NE(c.reason.find("back in time"), std::string::npos) << c.reason;
+  const std::vector<std::vector<double>> early = {{0, 0, 0, 0}, {1, 0, 0, 1}, {1, 0, 0, 1}};
+  c = engine::checkPath(p, early);
+  EXPECT_FALSE(c.valid);
+}
+
+// ---- the loader ---------------------------------------------------------------------------------
+
+namespace {
+
+const fs::path kReference = FIBTREE_REFERENCE_DIR;
+const fs::path kPathVelocity = kReference / "scenarios/03_taskspace/04_PathVelocityDecomposition.yaml";
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The built-in scenario with one piece of text replaced, loaded from the catalogue folder.
+std::string builtIn() { return readFile(fs::path(FIBTREE_SOURCE_DIR) / "scenarios/data/path-velocity-decomposition.yaml"); }
+
+void expectField(const std::string& text, const std::string& field, const std::string& mention) {
+  const std::string source = (fs::path(FIBTREE_SOURCE_DIR) / "scenarios/data/bad-time.yaml").string();
+  try {
+    scenarios::loadText(text, source);
+    ADD_FAILURE() << "loaded without error; expected " << field;
+  } catch (const scenarios::ScenarioError& e) {
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad-time.yaml"), std::string::npos) << e.what();
+  }
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+void expectPathVelocityShape(const engine::Problem& p) {
+  EXPECT_EQ(p.space.dof(), 11);
+  ASSERT_EQ(p.tree.size(), 3);
+  EXPECT_EQ(p.tree.kindBelow(0), engine::FibrationKind::Sequential);
+  EXPECT_EQ(p.tree.kindBelow(1), engine::FibrationKind::Partial);
+  EXPECT_EQ(p.tree.fiberAxes(0), std::vector<int>{10});
+  EXPECT_EQ(p.world->moving().size(), 3u);  // the duplicate key Obstacle5 counts twice
+  EXPECT_DOUBLE_EQ(p.goal_threshold, 0.5);
+  EXPECT_EQ(p.goal_time_axis, 10);
+  EXPECT_DOUBLE_EQ(p.start[10], 0.0);  // lifted and checked at t = 0
+  EXPECT_DOUBLE_EQ(p.goal_time_max, 20.0);
+  EXPECT_GT(p.goal_time_min, 0.0);
+  EXPECT_TRUE(p.makeChecker()->explainInvalid(p.start.data()).empty());
+  EXPECT_NO_THROW(p.validate());
+}
+
+}  // namespace
+
+TEST(TimeLoader, AuthorsPathVelocityFileLoadsUnchanged) {
+  if (!fs::exists(kPathVelocity)) GTEST_SKIP() << "authors' files not found at " << kReference;
+  scenarios::LoadOptions options;
+  options.data_dir = kReference.string();
+  expectPathVelocityShape(scenarios::loadFile(kPathVelocity.string(), options));
+}
+
+TEST(TimeLoader, BuiltInPathVelocityLoads) {
+  expectPathVelocityShape(scenarios::loadFile(scenarios::resolve("path-velocity-decomposition")));
+}
+
+TEST(TimeLoader, MaxVelocityMustBePositive) {
+  expectField(replaced(builtIn(), "max_velocity: 1.0", "max_velocity: 0"), "robots.Robot1.max_velocity", "must be > 0");
+  expectField(replaced(builtIn(), "max_velocity: 1.0", "max_velocity: -2"), "robots.Robot1.max_velocity", "must be > 0");
+}
+
+TEST(TimeLoader, MovingObstacleIntervalMustBePositive) {
+  expectField(replaced(builtIn(), "time_goal: 20.0", "time_goal: 0.0"), "obstacles.Obstacle4.time_goal", "zero");
+  expectField(replaced(builtIn(), "time_goal: 20.0", "time_goal: -3.0"), "obstacles.Obstacle4.time_goal", "negative");
+}
+
+TEST(TimeLoader, GoalWindowEndingBeforeTheEarliestArrival) {
+  expectField(replaced(builtIn(), "type: time", "type: time\n    time_window: [0.0, 0.1]"), "problem.goal.time_window",
+              "before the earliest arrival");
+}
