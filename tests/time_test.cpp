@@ -11,7 +11,11 @@
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
+#include "cli_run.hpp"
 #include "test_seed.hpp"
+
+#include <algorithm>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace fibtree;
@@ -307,4 +311,28 @@ TEST(TimeLoader, MovingObstacleIntervalMustBePositive) {
 TEST(TimeLoader, GoalWindowEndingBeforeTheEarliestArrival) {
   expectField(replaced(builtIn(), "type: time", "type: time\n    time_window: [0.0, 0.1]"), "problem.goal.time_window",
               "before the earliest arrival");
+}
+
+// The CLI: exit 2 and one line naming the file and the field, for each bad time input.
+TEST(TimeLoader, CliExitsWithTwoNamingFileAndField) {
+  const fs::path dir = fs::temp_directory_path() / ("fibtree-time-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {replaced(builtIn(), "max_velocity: 1.0", "max_velocity: 0"), "robots.Robot1.max_velocity"},
+      {replaced(builtIn(), "time_goal: 20.0", "time_goal: 0.0"), "obstacles.Obstacle4.time_goal"},
+      {replaced(builtIn(), "type: time", "type: time\n    time_window: [0.0, 0.1]"), "problem.goal.time_window"},
+  };
+  int k = 0;
+  for (const auto& [text, field] : cases) {
+    const fs::path file = dir / ("bad-" + std::to_string(k++) + ".yaml");
+    std::ofstream(file) << text;
+    // Relative URDF names resolve against the catalogue's folder.
+    const auto run = fibtree::testing::runCli("solve " + file.string() + " --data-dir " + FIBTREE_SOURCE_DIR +
+                                              "/scenarios/data --quiet --time-limit 1");
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_NE(run.output.find(file.string()), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(field), std::string::npos) << run.output;
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+  }
+  fs::remove_all(dir);
 }

@@ -312,12 +312,26 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
     }
   };
+  // A time fiber's section search follows each new path its child publishes (alternatives
+  // included): a base path that cannot be timed around the moving obstacles is common, and
+  // timing another one is cheap next to sampling the time fiber.
+  std::vector<std::atomic<std::size_t>> timed_paths(n);
+  for (auto& t : timed_paths) t.store(1);
+  auto timeAlternatives = [&](int id, collision::CollisionContext& ctx) {
+    if (!resolved.section_search || !hasTimeFiber(tree, id) || planner_of(id).solved()) return;
+    const NodePlanner& child = *planners[tree.node(id).children[0]];
+    for (std::size_t k = timed_paths[id].load(); k < child.publishedPaths(); k = timed_paths[id].load())
+      if (timed_paths[id].compare_exchange_strong(k, k + 1) &&
+          TimeSectionSearch{tree, id, planner_of(id), child, ctx, &stop, child.publishedPath(k)}.run())
+        return;
+  };
   if (settings.deterministic) {
     runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved, trace.get());
   } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
     WorkerState& w = workers[static_cast<std::size_t>(worker)];
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
     sectionSearch(id, rng, w.ctx);
+    timeAlternatives(id, w.ctx);
     NodePlanner& planner = planner_of(id);
     if (id != 0 || !planner.solved()) {
       const WorkerState::Counters before = w.counters();

@@ -45,7 +45,7 @@ bool hasTimeFiber(const FibrationTree& tree, int node) {
 
 bool TimeSectionSearch::run() {
   if (planner.solved()) return true;
-  const PathSnapshot* base = child.solution();
+  const PathSnapshot* base = path ? path : child.solution();
   if (!base || base->states.empty()) return false;
   const spaces::Space& space = planner.space();
   const int child_id = tree.node(node).children[0];

@@ -31,6 +31,8 @@ struct TimeSectionSearch {
   const NodePlanner& child;
   collision::CollisionContext& ctx;
   const scheduler::StopToken* stop = nullptr;
+  /// The base path to follow; null: the child's first solution.
+  const PathSnapshot* path = nullptr;
   TimeSectionSettings settings = {};
 
   /// True when the node's goal was reached (the node is then solved).
