@@ -44,6 +44,7 @@ nlohmann::json resultToJson(const engine::Problem& problem, const engine::Result
     if (i) length += problem.space.distance(result.path[i - 1].data(), result.path[i].data());
   }
   j["path"] = path;
+  j["axes"] = problem.axisNames();  // one name per number of each path entry
   j["path_length"] = length;
   // Before shortcutting (equal to path_length when nothing was shortened), and its time.
   j["raw_path_length"] = result.raw_path.empty() ? length : result.raw_path_length;

@@ -1,4 +1,4 @@
-add_library(fibtree_spaces src/space.cpp src/reeds_shepp.cpp)
+add_library(fibtree_spaces src/space.cpp src/reeds_shepp.cpp src/hopf.cpp)
 add_library(fibtree::spaces ALIAS fibtree_spaces)
 # The installed name equals the alias (fibtree::spaces); public headers need C++20.
 set_target_properties(fibtree_spaces PROPERTIES EXPORT_NAME spaces)

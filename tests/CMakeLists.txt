@@ -86,3 +86,5 @@ endif()
 fibtree_test(time_test time_test.cpp)
 target_compile_definitions(time_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
 add_dependencies(time_test fibtree)
+# Issue 11, the Hopf fibration (spaces/hopf.hpp).
+fibtree_test(hopf_test hopf_test.cpp)

@@ -3,6 +3,8 @@
 // loader's time fields and their bad input.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,7 @@
 #include "test_seed.hpp"
 
 #include <algorithm>
+#include <set>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -335,4 +338,31 @@ TEST(TimeLoader, CliExitsWithTwoNamingFileAndField) {
     EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
   }
   fs::remove_all(dir);
+}
+
+TEST(ResultAxes, OneNamePerConfigurationNumber) {
+  const engine::Problem p = scenarios::loadFile(scenarios::resolve("path-velocity-decomposition"));
+  const std::vector<std::string> want = {"Robot1.x",  "Robot1.y",  "Robot1.yaw", "Robot1.q1", "Robot1.q2", "Robot1.q3",
+                                         "Robot1.q4", "Robot1.q5", "Robot1.q6",  "Robot1.q7", "Robot1.t"};
+  EXPECT_EQ(p.axisNames(), want);
+  // Every built-in: as many names as configuration numbers, all distinct.
+  for (const auto& entry : scenarios::catalogue()) {
+    const engine::Problem q = scenarios::loadFile(entry.path);
+    const auto names = q.axisNames();
+    EXPECT_EQ(static_cast<int>(names.size()), q.space.dof()) << entry.name;
+    EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size()) << entry.name;
+  }
+}
+
+TEST(ResultAxes, TheResultFileNamesItsColumns) {
+  const fs::path out = fs::temp_directory_path() / ("fibtree-axes-" + std::to_string(::getpid()) + ".json");
+  const auto run = fibtree::testing::runCli("solve disks-in-crossing --seed 1 --threads 1 --time-limit 20 --quiet --output " +
+                                            out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string text = readFile(out);
+  fs::remove(out);
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["axes"].get<std::vector<std::string>>(), (std::vector<std::string>{"West.x", "West.y", "North.x", "North.y"}));
+  ASSERT_FALSE(j["path"].empty());
+  EXPECT_EQ(j["path"][0].size(), j["axes"].size());
 }

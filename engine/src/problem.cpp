@@ -46,6 +46,33 @@ double Problem::goalDistance(const double* q) const {
   return sum + goalTimeExcess(q);
 }
 
+std::vector<std::string> Problem::axisNames() const {
+  std::vector<std::string> names;
+  for (const RobotInstance& r : robots) {
+    std::vector<std::string> base;
+    switch (r.model->base()) {
+      case collision::BaseJoint::Fixed: break;
+      case collision::BaseJoint::Planar: base = {"x", "y"}; break;
+      case collision::BaseJoint::PlanarYaw:
+      case collision::BaseJoint::Car: base = {"x", "y", "yaw"}; break;
+      case collision::BaseJoint::Spatial: base = {"x", "y", "z"}; break;
+      case collision::BaseJoint::SpatialYaw: base = {"x", "y", "z", "yaw"}; break;
+      case collision::BaseJoint::Rigid3: base = {"x", "y", "z", "yaw", "pitch", "roll"}; break;
+    }
+    const bool timed = r.space.timeAxis(0) >= 0;
+    const int joints = r.space.dof() - static_cast<int>(base.size()) - (timed ? 1 : 0);
+    std::vector<std::string> own = base;
+    for (int j = 1; j <= joints; ++j) own.push_back("q" + std::to_string(j));
+    if (timed) own.push_back("t");
+    if (joints < 0) {  // a space the base does not describe: number its coordinates
+      own.clear();
+      for (int i = 0; i < r.space.dof(); ++i) own.push_back("c" + std::to_string(i + 1));
+    }
+    for (const std::string& n : own) names.push_back(r.name + "." + n);
+  }
+  return names;
+}
+
 FibrationTree Problem::rootOnlyTree() const {
   std::vector<NodeRobot> robots_of_root;
   for (const RobotInstance& r : robots) {

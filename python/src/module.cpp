@@ -225,6 +225,7 @@ PYBIND11_MODULE(_fibtree, m) {
       .def_property_readonly("start", [](const engine::Problem& p) { return py::array(py::cast(p.space.toConfig(p.start.data()))); })
       .def_property_readonly("goal", [](const engine::Problem& p) { return py::array(py::cast(p.space.toConfig(p.goal.data()))); })
       .def_readonly("goal_threshold", &engine::Problem::goal_threshold)
+      .def_property_readonly("axes", &engine::Problem::axisNames)  // one name per path column
       .def("__repr__", [](const engine::Problem& p) {
         return "<fibtree.Problem '" + p.name + "': " + std::to_string(p.robots.size()) + " robots, " +
                std::to_string(p.space.dof()) + " DoF>";

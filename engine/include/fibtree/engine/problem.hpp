@@ -71,6 +71,11 @@ struct Problem {
   /// For time goals: how far the state's time lies outside [goal_time_min, goal_time_max] (0 inside).
   double goalTimeExcess(const double* q) const;
 
+  /// One name per number of a root configuration (the `path` entries of a result), as
+  /// "<robot>.<coordinate>": x, y, z, yaw, pitch, roll for the base, q1, q2, ... for the driven
+  /// joints in order, t for time (e.g. "Arm1.q3", "Robot2.t", "Base.yaw").
+  std::vector<std::string> axisNames() const;
+
   /// The validity checker for the root space (all robots, pairwise contacts on): exact geometry.
   std::shared_ptr<const collision::ValidityChecker> makeChecker() const;
   /// A root-only tree over the problem's robots.
