@@ -342,8 +342,9 @@ TEST(TimeLoader, CliExitsWithTwoNamingFileAndField) {
 
 TEST(ResultAxes, OneNamePerConfigurationNumber) {
   const engine::Problem p = scenarios::loadFile(scenarios::resolve("path-velocity-decomposition"));
-  const std::vector<std::string> want = {"Robot1.x",  "Robot1.y",  "Robot1.yaw", "Robot1.q1", "Robot1.q2", "Robot1.q3",
-                                         "Robot1.q4", "Robot1.q5", "Robot1.q6",  "Robot1.q7", "Robot1.t"};
+  // The mobile arm's base is planar (x, y); its arm-base yaw is the first joint of its chain.
+  const std::vector<std::string> want = {"Robot1.x",  "Robot1.y",  "Robot1.q1", "Robot1.q2", "Robot1.q3", "Robot1.q4",
+                                         "Robot1.q5", "Robot1.q6", "Robot1.q7", "Robot1.q8", "Robot1.t"};
   EXPECT_EQ(p.axisNames(), want);
   // Every built-in: as many names as configuration numbers, all distinct.
   for (const auto& entry : scenarios::catalogue()) {

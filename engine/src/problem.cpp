@@ -62,11 +62,11 @@ std::vector<std::string> Problem::axisNames() const {
     const bool timed = r.space.timeAxis(0) >= 0;
     const int joints = r.space.dof() - static_cast<int>(base.size()) - (timed ? 1 : 0);
     std::vector<std::string> own = base;
-    for (int j = 1; j <= joints; ++j) own.push_back("q" + std::to_string(j));
+    for (int j = 1; j <= joints; ++j) own.push_back(std::string(1, 'q').append(std::to_string(j)));
     if (timed) own.push_back("t");
     if (joints < 0) {  // a space the base does not describe: number its coordinates
       own.clear();
-      for (int i = 0; i < r.space.dof(); ++i) own.push_back("c" + std::to_string(i + 1));
+      for (int i = 0; i < r.space.dof(); ++i) own.push_back(std::string(1, 'c').append(std::to_string(i + 1)));
     }
     for (const std::string& n : own) names.push_back(r.name + "." + n);
   }

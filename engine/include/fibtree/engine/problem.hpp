@@ -72,8 +72,8 @@ struct Problem {
   double goalTimeExcess(const double* q) const;
 
   /// One name per number of a root configuration (the `path` entries of a result), as
-  /// "<robot>.<coordinate>": x, y, z, yaw, pitch, roll for the base, q1, q2, ... for the driven
-  /// joints in order, t for time (e.g. "Arm1.q3", "Robot2.t", "Base.yaw").
+  /// "<robot>.<coordinate>": x, y, z, yaw, pitch, roll for the base joint's numbers, q1, q2, ...
+  /// for the chain's driven joints in order, t for time (e.g. "Arm1.q3", "Robot2.t", "Car.yaw").
   std::vector<std::string> axisNames() const;
 
   /// The validity checker for the root space (all robots, pairwise contacts on): exact geometry.
