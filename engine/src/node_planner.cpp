@@ -18,6 +18,10 @@ void ProblemGoal::sampleGoal(spaces::Rng& rng, double* out) const {
   // lifted state would pull every arm towards one joint configuration out of a continuum).
   if (problem_.goal_map && !problem_.goal_map->lift(problem_.goal_task.data(), rng, out))
     std::copy(problem_.goal.begin(), problem_.goal.end(), out);
+  // A time goal: the goal configuration at a time uniform in the window (spec A.7.4).
+  if (problem_.goal_time_axis >= 0)
+    out[problem_.goal_time_axis] =
+        problem_.goal_time_min + rng.uniform01() * (problem_.goal_time_max - problem_.goal_time_min);
 }
 double ProblemGoal::distance(const double* q) const {
   return std::max(0.0, problem_.goalDistance(q) - problem_.goal_threshold);

@@ -1,5 +1,6 @@
 #include "fibtree/engine/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,7 +15,25 @@ std::shared_ptr<const collision::ValidityChecker> Problem::makeChecker() const {
   return std::make_shared<collision::ValidityChecker>(space, world, std::move(placements), true);
 }
 
+double Problem::goalTimeExcess(const double* q) const {
+  if (goal_time_axis < 0) return 0.0;
+  const double t = q[goal_time_axis];
+  return std::max({0.0, goal_time_min - t, t - goal_time_max});
+}
+
+bool Problem::inGoal(const double* q) const {
+  return goalDistance(q) <= goal_threshold && goalTimeExcess(q) == 0.0;
+}
+
 double Problem::goalDistance(const double* q) const {
+  if (goal_time_axis >= 0 && !goal_map) {
+    double sq = 0.0;
+    for (int g = 0; g < space.groupCount(); ++g) {
+      const double d = space.configDistance(q, goal.data(), g);
+      sq += d * d;
+    }
+    return std::sqrt(sq) + goalTimeExcess(q);
+  }
   if (!goal_map) return space.distance(q, goal.data());
   std::vector<double> image(static_cast<std::size_t>(goal_map->childSize()));
   if (!goal_map->project(q, image.data())) return std::numeric_limits<double>::infinity();
@@ -24,7 +43,34 @@ double Problem::goalDistance(const double* q) const {
     for (std::size_t k = p; k < p + 3; ++k) d2 += (image[k] - goal_task[k]) * (image[k] - goal_task[k]);
     sum += std::sqrt(d2);
   }
-  return sum;
+  return sum + goalTimeExcess(q);
+}
+
+std::vector<std::string> Problem::axisNames() const {
+  std::vector<std::string> names;
+  for (const RobotInstance& r : robots) {
+    std::vector<std::string> base;
+    switch (r.model->base()) {
+      case collision::BaseJoint::Fixed: break;
+      case collision::BaseJoint::Planar: base = {"x", "y"}; break;
+      case collision::BaseJoint::PlanarYaw:
+      case collision::BaseJoint::Car: base = {"x", "y", "yaw"}; break;
+      case collision::BaseJoint::Spatial: base = {"x", "y", "z"}; break;
+      case collision::BaseJoint::SpatialYaw: base = {"x", "y", "z", "yaw"}; break;
+      case collision::BaseJoint::Rigid3: base = {"x", "y", "z", "yaw", "pitch", "roll"}; break;
+    }
+    const bool timed = r.space.timeAxis(0) >= 0;
+    const int joints = r.space.dof() - static_cast<int>(base.size()) - (timed ? 1 : 0);
+    std::vector<std::string> own = base;
+    for (int j = 1; j <= joints; ++j) own.push_back(std::string(1, 'q').append(std::to_string(j)));
+    if (timed) own.push_back("t");
+    if (joints < 0) {  // a space the base does not describe: number its coordinates
+      own.clear();
+      for (int i = 0; i < r.space.dof(); ++i) own.push_back(std::string(1, 'c').append(std::to_string(i + 1)));
+    }
+    for (const std::string& n : own) names.push_back(r.name + "." + n);
+  }
+  return names;
 }
 
 FibrationTree Problem::rootOnlyTree() const {
@@ -76,6 +122,12 @@ void Problem::validate() const {
       if (a < 0 || a >= space.storageSize()) throw std::invalid_argument("problem: the task goal's map reads outside the root state");
     if (!inGoal(goal.data()))
       throw std::invalid_argument("problem: the lifted goal state is not in its task goal region");
+  }
+  if (goal_time_axis >= 0) {
+    if (goal_time_axis >= space.storageSize()) throw std::invalid_argument("problem: the goal's time axis is outside the root state");
+    if (!(goal_time_min <= goal_time_max) || !std::isfinite(goal_time_min) || !std::isfinite(goal_time_max))
+      throw std::invalid_argument("problem: the goal's time window is empty or not finite");
+    if (!inGoal(goal.data())) throw std::invalid_argument("problem: the goal state is not in its time goal region");
   }
   if (tree.size() > 0 && tree.node(0).space.storageSize() != space.storageSize())
     throw std::invalid_argument("problem: the fibration tree's root does not match the root space");
