@@ -40,7 +40,7 @@ Problem diskProblem(double wall_half_height = 3.0) {
   world->add("Box", fibtree::collision::Shape::box({2.0, 2.0 * wall_half_height, 1.0}), Eigen::Isometry3d::Identity());
   p.world = world;
   p.robots.push_back({"Robot1", std::make_shared<fibtree::collision::RobotModel>(fibtree::collision::makeDiskRobot(0.5)),
-                      p.space, 0, 0});
+                      p.space, 0, 0, {}, {}});
   p.start = {-4.0, 0.0};
   p.goal = {4.0, 0.0};
   p.goal_threshold = 0.0;
@@ -56,7 +56,7 @@ Problem cubeProblem() {
   p.world = std::make_shared<fibtree::collision::World>();
   p.robots.push_back(
       {"Robot1", std::make_shared<fibtree::collision::RobotModel>(fibtree::collision::makeCubeRobot({1, 0.5, 0.5})),
-       p.space, 0, 0});
+       p.space, 0, 0, {}, {}});
   p.start = std::vector<double>(static_cast<std::size_t>(p.space.storageSize()), 0.0);
   p.goal = p.start;
   return p;

@@ -205,7 +205,7 @@ WallProblem wallProblem(bool with_bar) {
   p.world = world;
   p.space = w.arm.space;
   p.space.setMetric(spaces::Metric::LInfinity);
-  p.robots.push_back({"Robot1", w.arm.model, w.arm.space, 0, 0});
+  p.robots.push_back({"Robot1", w.arm.model, w.arm.space, 0, 0, {}, {}});
   const std::vector<double> lo{0.39, -0.5, 0.0}, hi{0.43, 0.5, 2.0};
   auto sphere = std::make_shared<const collision::RobotModel>(collision::makeSphereRobot(0.01));
   engine::FibrationTree tree;

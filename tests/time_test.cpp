@@ -158,7 +158,7 @@ engine::Problem crossingProblem() {
   p.name = "crossing-in-time";
   p.space = sphereSpace(true);
   p.world = crossingWorld();
-  p.robots.push_back({"Timed", sphere(0.2), sphereSpace(true), 0, 0});
+  p.robots.push_back({"Timed", sphere(0.2), sphereSpace(true), 0, 0, {}, {}});
   p.start = {0, 0, 0, 0};
   p.goal = {4, 0, 0, 20};
   p.goal_threshold = 0.05;

@@ -918,7 +918,7 @@ Problem loadNode(const YAML::Node& doc, const std::string& file, const LoadOptio
   int config_offset = 0;
   for (std::size_t g = 0; g < flat.size(); ++g) {
     const AtomicRobot& a = flat[g]->atomic;
-    engine::RobotInstance inst{a.key, a.model, a.space, p.space.storageSize(), config_offset};
+    engine::RobotInstance inst{a.key, a.model, a.space, p.space.storageSize(), config_offset, {}, {}};
     inst.tcp_lower = a.tcp_lower;  // task-rrt's sampling box (the authors' RRTtask: joint space without one)
     inst.tcp_upper = a.tcp_upper;
     p.space.append(a.space, static_cast<int>(g));
