@@ -24,7 +24,9 @@ TEST(Parallel, DeterministicModeGivesTheSamePathAtOneAndTwoThreads) {
     const engine::Problem problem = load(name);
     engine::PlannerSettings settings;
     settings.deterministic = true;
-    settings.seed = 11;
+    // A seed each scenario solves in a few ten thousand iterations (multi-disks-decomposition:
+    // 13,635; seed 11 took 110,235 with the tail remedies, minutes under TSan; 2026-12-15).
+    settings.seed = 6;
     settings.time_limit_s = 120;
     settings.use_scenario_overrides = false;
     settings.threads = 1;
