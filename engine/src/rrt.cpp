@@ -1,22 +1,24 @@
 #include "rrt.hpp"
 
-#include "node_planner.hpp"
 #include "outcome.hpp"
 
 namespace fibtree::engine::detail {
 
-void runRrt(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
-            std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop, Result& result) {
+NodeSetup rootTreeSetup(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
+                        std::shared_ptr<const collision::MotionValidator> motion) {
   NodeSetup setup;
-  setup.motion = motion;
+  setup.motion = std::move(motion);
   setup.start = problem.start;
   setup.goal = std::make_shared<ProblemGoal>(problem);
   setup.range = resolved.range;
   setup.goal_bias = resolved.goal_bias;
   setup.max_vertices = settings.max_vertices;
   setup.budget = makeBudget(settings);
-  NodePlanner node(std::move(setup));
+  return setup;
+}
 
+void growRootTree(NodePlanner& node, const Problem& problem, const PlannerSettings& settings,
+                  scheduler::StopToken& stop, Result& result) {
   spaces::Rng rng(spaces::streamSeed(settings.seed, 0, 0));
   collision::CollisionContext ctx;
   ctx.interrupt = interruptOn(stop);
@@ -37,6 +39,12 @@ void runRrt(const Problem& problem, const PlannerSettings& settings, const Resol
   } else {
     finishUnsolved(node, problem, stop.reason(), result);
   }
+}
+
+void runRrt(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,
+            std::shared_ptr<const collision::MotionValidator> motion, scheduler::StopToken& stop, Result& result) {
+  NodePlanner node(rootTreeSetup(problem, settings, resolved, std::move(motion)));
+  growRootTree(node, problem, settings, stop, result);
 }
 
 }  // namespace fibtree::engine::detail

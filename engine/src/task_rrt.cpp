@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "node_planner.hpp"
-#include "outcome.hpp"
+#include "rrt.hpp"
 #include "task_steering.hpp"
 
 namespace fibtree::engine::detail {
@@ -152,43 +152,17 @@ void runTaskRrt(const Problem& problem, const PlannerSettings& settings, const R
   if (authors) steering = std::make_shared<DropFirstState>(steering, static_cast<std::size_t>(problem.space.storageSize()));
   auto sampler = std::make_shared<TaskSpaceSampler>(motion->checker().space(), arms, collision::IkSettings{});
 
-  NodeSetup setup;
-  setup.motion = motion;
-  setup.start = problem.start;
-  setup.goal = std::make_shared<ProblemGoal>(problem);
-  setup.range = resolved.range;
-  setup.goal_bias = resolved.goal_bias;
-  setup.max_vertices = settings.max_vertices;
-  setup.budget = makeBudget(settings);
+  NodeSetup setup = rootTreeSetup(problem, settings, resolved, motion);
   setup.sampler = sampler;
   setup.steering = steering;
   setup.nearest_key = map;  // both modes: nearest by the TCPs (the authors' GNAT used their TCP metric)
   NodePlanner node(std::move(setup));
+  growRootTree(node, problem, settings, stop, result);
 
-  spaces::Rng rng(spaces::streamSeed(settings.seed, 0, 0));
-  collision::CollisionContext ctx;
-  ctx.interrupt = interruptOn(stop);
-  ExtendScratch scratch;
-  scratch.fit(node.space().storageSize());
-  while (!node.solved() && !stop.stopRequested()) node.expand(settings.iterations_per_quantum, rng, ctx, scratch, stop);
-
-  result.collision_checks = ctx.state_checks;
-  result.iterations = node.iterations();
-  result.vertices = node.vertices();
-  result.tree_bytes = node.treeBytes();
   NodeStats stats{problem.tree.node(0).name, problem.space.dof(), node.vertices(), node.iterations(), -1.0};
   stats.lift_attempts = sampler->lifts();
   stats.lift_failures = sampler->failures();
   result.nodes.push_back(stats);
-  if (settings.keep_search_tree_vertices > 0)
-    result.search_trees.push_back(keepSearchTree(node.store(), 0, settings.keep_search_tree_vertices, node.space().storageSize()));
-  if (node.solved()) {
-    result.status = Status::Exact;
-    result.path = node.path();
-    result.goal_distance = node.pathGoalDistance();
-  } else {
-    finishUnsolved(node, problem, stop.reason(), result);
-  }
 }
 
 }  // namespace fibtree::engine::detail
