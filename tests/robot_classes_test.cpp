@@ -16,6 +16,7 @@
 #include "fibtree/scenarios/loader.hpp"
 #include "fibtree/scenarios/urdf.hpp"
 #include "fibtree/spaces/rng.hpp"
+#include "scratch_files.hpp"
 #include "test_seed.hpp"
 #include "urdf_import.hpp"
 
@@ -27,18 +28,9 @@ namespace {
 // The authors' data: FIBTREE_REFERENCE_DIR in the environment, else ../shared next to the source tree.
 const fs::path kReference = std::getenv("FIBTREE_REFERENCE_DIR") ? std::getenv("FIBTREE_REFERENCE_DIR") : FIBTREE_REFERENCE_DIR;
 
-fs::path scratchDir() {
-  const fs::path dir = fs::temp_directory_path() / ("fibtree-robot-classes-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-fs::path writeFile(const std::string& name, const std::string& text) {
-  const fs::path path = scratchDir() / name;
-  fs::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-  return path;
-}
+constexpr const char* kScratch = "fibtree-robot-classes";
+fs::path scratchDir() { return test::scratchDir(kScratch); }
+fs::path writeFile(const std::string& name, const std::string& text) { return test::writeScratchFile(kScratch, name, text); }
 
 // The original's SE3Robot URDF layout (its Twistycool robot): x, y, z slides, then yaw, pitch,
 // roll, then the body, here a rod with a knob off its axis so that every rotation shows.

@@ -11,6 +11,7 @@
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/scenarios/urdf.hpp"
 #include "fibtree/spaces/rng.hpp"
+#include "scratch_files.hpp"
 #include "test_seed.hpp"
 
 using namespace fibtree;
@@ -20,18 +21,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-fs::path scratchDir() {
-  const fs::path dir = fs::temp_directory_path() / ("fibtree-urdf-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-fs::path writeFile(const std::string& name, const std::string& text) {
-  const fs::path path = scratchDir() / name;
-  fs::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-  return path;
-}
+constexpr const char* kScratch = "fibtree-urdf-test";
+fs::path scratchDir() { return test::scratchDir(kScratch); }
+fs::path writeFile(const std::string& name, const std::string& text) { return test::writeScratchFile(kScratch, name, text); }
 
 // An ASCII STL of the unit cube centred at the origin (12 triangles).
 std::string unitCubeStl() {
