@@ -40,7 +40,7 @@ test-slurm: build
 # browser test's pages, whose generator runs there through the view bad-input and cap tests); the
 # concurrency tests under TSan.
 SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser
-CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit
+CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel
 # code), and they hold the problem fibtree handed it: the tests that run QRRT get every ASan and
