@@ -43,7 +43,14 @@ TEST_P(FibrationRrtSolves, WithAValidPath) {
   EXPECT_TRUE(check.valid) << check.reason;
   const auto tree = engine::buildTree(problem, c.tree);
   ASSERT_EQ(static_cast<int>(result.nodes.size()), tree.size());
-  for (const auto& n : result.nodes) EXPECT_GT(n.first_solution_s, -0.5) << n.name << " never solved";
+  if (result.solved_by_fallback) {
+    // The prioritized fallback chain (docs/DESIGN.md, "Search tails") solved: its nodes add one
+    // robot at a time, so leaves of the decomposition it never needed may still be unsolved.
+    ASSERT_FALSE(result.fallback_nodes.empty());
+    EXPECT_EQ(tree.kindBelow(0), engine::FibrationKind::Parallel) << "the chain runs only over a parallel root";
+  } else {
+    for (const auto& n : result.nodes) EXPECT_GT(n.first_solution_s, -0.5) << n.name << " never solved";
+  }
 }
 
 std::vector<Case> treeCases() {

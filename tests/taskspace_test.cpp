@@ -615,7 +615,13 @@ TEST(TaskRrt, SolvesAnArmAtAWallAndThePathChecks) {
     ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
     EXPECT_EQ(r.planner, "task-rrt");
     const engine::PathCheck check = engine::checkPath(w.problem, r.path);
-    EXPECT_TRUE(check.valid) << check.reason;
+    if (mode == engine::PlannerSettings::TaskRrtMode::Fair) {
+      EXPECT_TRUE(check.valid) << check.reason;
+    } else if (!check.valid) {
+      // The authors' RRTtask samples joint space for an arm without tcp_*_limits, so its path
+      // may leave the task space; the check must say exactly that and find nothing else.
+      EXPECT_NE(check.reason.find("leaves its box"), std::string::npos) << check.reason;
+    }
     ASSERT_EQ(r.nodes.size(), 1u);
     if (mode == engine::PlannerSettings::TaskRrtMode::Fair) {
       expectTcpsInBoxes(w.problem, r.path);

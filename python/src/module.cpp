@@ -262,6 +262,9 @@ PYBIND11_MODULE(_fibtree, m) {
       .def_property_readonly("range", [](const PyResult& r) { return r.result.range; })
       .def_property_readonly("goal_bias", [](const PyResult& r) { return r.result.goal_bias; })
       .def_property_readonly("nodes", [](const PyResult& r) { return r.result.nodes; })
+      .def_property_readonly("fallback_nodes", [](const PyResult& r) { return r.result.fallback_nodes; },
+                             "the prioritized fallback chain's nodes, root first (empty when it never ran)")
+      .def_property_readonly("solved_by_fallback", [](const PyResult& r) { return r.result.solved_by_fallback; })
       .def_property_readonly("message", [](const PyResult& r) { return r.result.message; })
       .def("__repr__", [](const PyResult& r) {
         return std::string("<fibtree.Result ") + engine::toString(r.result.status) + ", " +

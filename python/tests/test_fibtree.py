@@ -66,7 +66,8 @@ def test_solve_returns_a_path_that_checks(three_disks):
     assert fibtree.check(three_disks, r.states)
     # Per-node statistics: the root plus one node per robot for a decomposition.
     assert len(r.nodes) == 1 + len(three_disks.robots)
-    assert sum(n.vertices for n in r.nodes) == r.vertices
+    # Every vertex is in a tree node or in a node of the prioritized fallback chain (if it ran).
+    assert sum(n.vertices for n in r.nodes) + sum(n.vertices for n in r.fallback_nodes) == r.vertices
     assert all(n.dimension > 0 for n in r.nodes)
     assert r.nodes[0].first_solution_s >= 0
 
