@@ -37,9 +37,10 @@ test-slurm: build
 # Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
 # (flat planners in 12-24 dimensions and the URDF scenarios' 30-96-DoF solves, minutes under
 # instrumentation; the URDF code itself runs there through its unit and bad-input tests; the
-# browser test's pages, whose generator runs there through the view bad-input and cap tests); the
-# concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser
+# browser test's pages, whose generator runs there through the view bad-input and cap tests; the
+# built-in task-space scenarios' 20- and 30-DoF arm solves, whose IK and steering run there through
+# the task-space unit tests); the concurrency tests under TSan.
+SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel
