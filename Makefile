@@ -44,9 +44,11 @@ SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshS
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel
-# code), and they hold the problem fibtree handed it: the tests that run QRRT get every ASan and
-# UBSan check except the leak check.
-OMPL_QRRT_TESTS := Baselines.OmplQrrt|Baselines.QrrtSolves|Baselines.EachStops
+# code), and they hold the problem fibtree handed it; its FMT leaks a motion and its states
+# (allocated in FMT::solve) when the termination condition ends a solve early, as the 32-D test's
+# limit does: the tests that run QRRT or a stopped FMT get every ASan and UBSan check except the
+# leak check.
+OMPL_QRRT_TESTS := Baselines.OmplQrrt|Baselines.QrrtSolves|Baselines.EachStops|Baselines.FmtRunsIn32Dimensions
 
 test-asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=address -DFIBTREE_BUILD_PERF=OFF > /dev/null

@@ -171,7 +171,8 @@ TEST(ViewPage, SearchTreesThinnedToTheCap) {
   const fs::path dir = fs::path(FIBTREE_VIEW_TEST_DIR) / "cap";
   fs::create_directories(dir);
   const std::string result = (dir / "maze.json").string();
-  const CliRun solved = runCli("solve disks-in-maze --planner rrt --seed 1 --threads 1 --time-limit 2 --save-trees 100000 --quiet --output " + result);
+  // Range 0.1 (the scenario file's former setting): many short edges, a tree large enough to cap.
+  const CliRun solved = runCli("solve disks-in-maze --planner rrt --range 0.1 --seed 1 --threads 1 --time-limit 2 --save-trees 100000 --quiet --output " + result);
   ASSERT_TRUE(solved.exit_code == 0 || solved.exit_code == 1) << solved.output;
   std::ifstream in(result);
   const nlohmann::json j = nlohmann::json::parse(in);
