@@ -39,8 +39,9 @@ test-slurm: build
 # instrumentation; the URDF code itself runs there through its unit and bad-input tests; the
 # browser test's pages, whose generator runs there through the view bad-input and cap tests; the
 # built-in task-space scenarios' 20- and 30-DoF arm solves, whose IK and steering run there through
-# the task-space unit tests); the concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks
+# the task-space unit tests; the two vertex-budget tail tests, tens of seconds of 32- and 24-DoF
+# search in Release); the concurrency tests under TSan.
+SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel

@@ -85,6 +85,7 @@ TEST(TailRemedies, SolveTheStalledAirshipSeedWithinABudgetThePapersModeCannot) {
   const engine::Problem problem = scenario("airship-coordination-decomposition");
   engine::PlannerSettings s = oneThread(1);
   s.max_vertices = 1000;  // per tree
+  s.time_limit_s = 600;   // the vertex budget decides, not the clock (seconds on an idle core)
   s.simplify = false;
   s.paper_defaults = true;
   const engine::Result paper = engine::solve(problem, s);
@@ -107,6 +108,7 @@ TEST(PrioritizedFallback, SolvesTheCubeSwapWithinABudgetThePapersModeAndTheRootA
   const engine::Problem problem = scenario("cube-robots-decomposition");
   engine::PlannerSettings s = oneThread(kCubeSwapSeed);
   s.max_vertices = 3000;  // per tree
+  s.time_limit_s = 600;   // the vertex budget decides, not the clock (10-30 s on this machine)
   s.simplify = false;
   s.paper_defaults = true;
   const engine::Result paper = engine::solve(problem, s);
