@@ -156,11 +156,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
     const VertexId near = nearestTo(sample, &d, &scratch.distance_evaluations);
     if (!(d > 0.0)) continue;  // the sample is already in the tree
     const double* near_state = store_.state(near);
-    if (!setup_.move_blocks.empty() && rng.uniform01() < setup_.block_move_probability) {
-      keepAllBlocksBut(static_cast<std::size_t>(rng.below(setup_.move_blocks.size())), near_state, sample);
-      d = space_.distance(near_state, sample);
-      if (!(d > 0.0)) continue;
-    }
+    if (!moveOneBlockOnly(rng, near_state, sample, d)) continue;
     if (setup_.steering) {
       scratch.chain.clear();
       setup_.steering->steer(near_state, sample, ctx, scratch.chain);
@@ -231,10 +227,14 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
   return done;
 }
 
-void NodePlanner::keepAllBlocksBut(std::size_t moving, const double* near_state, double* sample) const {
+bool NodePlanner::moveOneBlockOnly(spaces::Rng& rng, const double* near_state, double* sample, double& d) const {
+  if (setup_.move_blocks.empty() || !(rng.uniform01() < setup_.block_move_probability)) return true;
+  const auto moving = static_cast<std::size_t>(rng.below(setup_.move_blocks.size()));
   for (std::size_t b = 0; b < setup_.move_blocks.size(); ++b)
     if (b != moving)
       for (int a : setup_.move_blocks[b]) sample[a] = near_state[a];
+  d = space_.distance(near_state, sample);
+  return d > 0.0;
 }
 
 std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng& rng, collision::CollisionContext& ctx,
@@ -270,11 +270,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
       }
     }
     if (!(d > 0.0)) continue;
-    if (!setup_.move_blocks.empty() && rng.uniform01() < setup_.block_move_probability) {
-      keepAllBlocksBut(static_cast<std::size_t>(rng.below(setup_.move_blocks.size())), near_state, sample);
-      d = space_.distance(near_state, sample);
-      if (!(d > 0.0)) continue;
-    }
+    if (!moveOneBlockOnly(rng, near_state, sample, d)) continue;
     if (setup_.steering) {
       scratch.chain.clear();
       setup_.steering->steer(near_state, sample, ctx, scratch.chain);

@@ -256,8 +256,9 @@ class NodePlanner {
   bool drawSample(spaces::Rng& rng, double* sample, ExtendScratch& scratch) const;
   /// `stop` (may be null) also ends the shortcutting of the published path.
   void publishSolution(VertexId goal_vertex, const scheduler::StopToken* stop = nullptr);
-  /// Copies every move block but `moving` from the nearest vertex into the sample.
-  void keepAllBlocksBut(std::size_t moving, const double* near_state, double* sample) const;
+  /// Block moves: with the setup's probability, copies every move block but one (drawn) from the
+  /// nearest vertex into the sample and updates `d`; false when the sample then coincides with it.
+  bool moveOneBlockOnly(spaces::Rng& rng, const double* near_state, double* sample, double& d) const;
   /// A later vertex in the goal region of a solved node: publishes its path when due.
   void maybePublishAlternative(VertexId goal_vertex, const scheduler::StopToken* stop);
   PathSnapshot* snapshotTo(VertexId goal_vertex, const scheduler::StopToken* stop) const;
