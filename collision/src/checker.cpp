@@ -21,6 +21,7 @@ struct CollisionContext::Scratch {
   std::vector<Eigen::Vector3d> robot_lo, robot_hi;  // per-robot world bounds
   std::vector<double> interpolated;
   std::vector<double> displacement;
+  std::vector<char> moving;  // checkChangedMotion's robot flags
   // Moving obstacles' link poses and bounds at the time of the robot being checked.
   std::vector<Eigen::Isometry3d> moving_poses, moving_bound_poses;
   std::vector<Eigen::Vector3d> moving_lo, moving_hi;
@@ -147,6 +148,12 @@ ValidityChecker::ValidityChecker(spaces::Space space, std::shared_ptr<const Worl
     first_link_.push_back(link_count_);
     link_count_ += r.model->links().size();
     time_axis_.push_back(space_.timeAxis(groupOfAxis(space_, r.state_offset)));
+    std::vector<int> axes;
+    const int group = groupOfAxis(space_, r.state_offset);
+    for (const spaces::Component& c : space_.components())
+      if (c.group == group)
+        for (int a = 0; a < c.size; ++a) axes.push_back(c.offset + a);
+    robot_axes_.push_back(std::move(axes));
   }
   for (const MovingObstacle& m : world_->moving()) {
     std::shared_ptr<const RobotModel> model = m.model;
@@ -215,8 +222,9 @@ bool ValidityChecker::hitsMoving(std::size_t r, double time, CollisionContext& c
   return false;
 }
 
-bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::string* why) const {
+bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::string* why, const char* moving) const {
   ++ctx.state_checks;
+  ctx.robot_checks += moving ? static_cast<std::size_t>(std::count(moving, moving + robots_.size(), 1)) : robots_.size();
   if (!space_.isFinite(state)) {
     if (why) *why = "state has a non-finite value";
     return false;
@@ -251,6 +259,7 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
       }
       rlo = rlo.cwiseMin(s.link_lo[k]);
       rhi = rhi.cwiseMax(s.link_hi[k]);
+      if (moving && !moving[r]) continue;  // where it was in a valid state
       // Robot against the world, link by link, behind an AABB test (and a box test for meshes).
       for (const Obstacle& o : obstacles) {
         if (!overlaps(s.link_lo[k], s.link_hi[k], o.aabb_lo, o.aabb_hi)) continue;
@@ -266,11 +275,13 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
     }
     s.robot_lo[r] = rlo;
     s.robot_hi[r] = rhi;
-    if (time_axis_[r] >= 0 && !moving_models_.empty() && hitsMoving(r, state[time_axis_[r]], ctx, why)) return false;
+    if ((!moving || moving[r]) && time_axis_[r] >= 0 && !moving_models_.empty() && hitsMoving(r, state[time_axis_[r]], ctx, why))
+      return false;
   }
   if (!check_robot_pairs_) return true;
   for (std::size_t a = 0; a < robots_.size(); ++a) {
     for (std::size_t b = a + 1; b < robots_.size(); ++b) {
+      if (moving && !moving[a] && !moving[b]) continue;  // both where they were in a valid state
       if (!overlaps(s.robot_lo[a], s.robot_hi[a], s.robot_lo[b], s.robot_hi[b])) continue;
       const auto& la = robots_[a].model->links();
       const auto& lb = robots_[b].model->links();
@@ -301,6 +312,21 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
 }
 
 bool ValidityChecker::isValid(const double* state, CollisionContext& ctx) const { return check(state, ctx, nullptr); }
+
+bool ValidityChecker::isValidMoving(const double* state, const std::vector<char>& moving, CollisionContext& ctx) const {
+  if (moving.size() != robots_.size()) throw std::invalid_argument("ValidityChecker: one moving flag per robot");
+  return check(state, ctx, nullptr, moving.data());
+}
+
+void ValidityChecker::movingRobots(const double* a, const double* b, std::vector<char>& moving) const {
+  moving.assign(robots_.size(), 0);
+  for (std::size_t r = 0; r < robots_.size(); ++r)
+    for (int i : robot_axes_[r])
+      if (!(a[i] == b[i])) {  // NaN counts as moving: it is checked (and fails)
+        moving[r] = 1;
+        break;
+      }
+}
 
 std::string ValidityChecker::explainInvalid(const double* state) const {
   CollisionContext ctx;
@@ -333,10 +359,28 @@ int MotionValidator::segmentCount(const double* a, const double* b, CollisionCon
 }
 
 bool MotionValidator::checkMotion(const double* a, const double* b, CollisionContext& ctx) const {
+  return checkSegment(a, b, ctx, nullptr);
+}
+
+bool MotionValidator::checkChangedMotion(const double* a, const double* b, CollisionContext& ctx) const {
+  CollisionContext::Scratch& s = *ctx.scratch_;
+  checker_->movingRobots(a, b, s.moving);
+  return checkSegment(a, b, ctx, &s.moving);
+}
+
+bool MotionValidator::checkMotionOf(const double* a, const double* b, const std::vector<char>& moving,
+                                    CollisionContext& ctx) const {
+  if (moving.size() != checker_->robots().size()) throw std::invalid_argument("MotionValidator: one moving flag per robot");
+  return checkSegment(a, b, ctx, &moving);
+}
+
+bool MotionValidator::checkSegment(const double* a, const double* b, CollisionContext& ctx,
+                                   const std::vector<char>* moving) const {
+  auto valid = [&](const double* q) { return moving ? checker_->isValidMoving(q, *moving, ctx) : checker_->isValid(q, ctx); };
   ++ctx.motion_checks;
   const spaces::Space& space = checker_->space();
   if (!space.reachableInTime(a, b)) return false;  // the same speed along the whole segment
-  if (!checker_->isValid(b, ctx)) return false;
+  if (!valid(b)) return false;
   const int n = segmentCount(a, b, ctx);
   CollisionContext::Scratch& s = *ctx.scratch_;
   s.interpolated.resize(space.storageSize());
@@ -352,7 +396,7 @@ bool MotionValidator::checkMotion(const double* a, const double* b, CollisionCon
         until_poll = Interrupt::kInterruptStride;
       }
       space.interpolate(a, b, static_cast<double>(i) / n, q);
-      if (!checker_->isValid(q, ctx)) return false;
+      if (!valid(q)) return false;
     }
   }
   return true;

@@ -234,9 +234,15 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     // seed 1 then went unsolved in 240 s).
     setup.shortcut_published = i != 0 && !settings.paper_defaults && settings.shortcut_child_paths &&
                                tree.node(node.parent).children.size() > 1;
+    // Within a share of the node's own search work (shortcut_step.hpp), except below a time fiber.
+    setup.shortcut_within_budget = setup.shortcut_published;
+    setup.work_children = children;
     // Below a time fiber the path's length is the time it takes (max_time x max_velocity bounds
     // it): a wandering RRT path cannot be timed at all (docs/DESIGN.md, Time).
-    if (i != 0 && hasTimeFiber(tree, node.parent) && !settings.paper_defaults) setup.shortcut_published = true;
+    if (i != 0 && hasTimeFiber(tree, node.parent) && !settings.paper_defaults) {
+      setup.shortcut_published = true;
+      setup.shortcut_within_budget = false;
+    }
     setup.goal_check_partial = !settings.paper_defaults;
     if (!settings.paper_defaults && settings.block_moves > 0.0 && node.children.size() > 1) {
       for (int c : node.children) setup.move_blocks.push_back(tree.childAxesInParent(c));
@@ -388,6 +394,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   }, arenaChoice(settings));
 
   for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
+  for (const auto& w : workers) result.collision_robot_checks += w.ctx.robot_checks;
   for (int i = 0; i < n; ++i) {
     std::uint64_t iterations = 0, vertices = 0;
     for (const NodePlanner* p : i == 0 ? restarts.all() : std::vector<NodePlanner*>{planners[i].get()}) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "fibtree/engine/shortcut.hpp"
+#include "shortcut_step.hpp"
 
 namespace fibtree::engine {
 
@@ -86,14 +87,23 @@ NodePlanner::~NodePlanner() {
   for (std::size_t i = 0; i < n; ++i) delete paths_[i].load();
 }
 
+std::uint64_t NodePlanner::subtreeSearchWork() const {
+  std::uint64_t work = search_robot_checks_.load(std::memory_order_relaxed);
+  for (const NodePlanner* child : setup_.work_children) work += child->subtreeSearchWork();
+  return work;
+}
+
 PathSnapshot* NodePlanner::snapshotTo(VertexId goal_vertex, const scheduler::StopToken* stop) const {
   auto* snapshot = new PathSnapshot;
   snapshot->states = pathTo(goal_vertex);
   if (setup_.shortcut_published && snapshot->states.size() > 2) {
     ShortcutSettings shortcut;
-    shortcut.time_limit_s = 1e9;  // bounded by attempts: the same for every run of a seed
+    shortcut.time_limit_s = 1e9;  // bounded by attempts and work: the same for every run of a seed
     shortcut.max_failures = 60;
     shortcut.max_attempts = 600;
+    if (setup_.shortcut_within_budget)
+      shortcut.max_robot_checks = detail::childShortcutBudget(subtreeSearchWork(),
+                                                              setup_.motion->checker().robots().size());
     shortcut.seed = spaces::streamSeed(setup_.shortcut_seed, path_count_.load(std::memory_order_relaxed));
     snapshot->states = shortcutPath(*setup_.motion, std::move(snapshot->states), shortcut, stop).path;
   }
@@ -148,6 +158,11 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
                          ExtendScratch& scratch, scheduler::StopToken& stop) {
   double* sample = scratch.sample.data();
   double* extended = scratch.extended.data();
+  std::uint64_t counted = ctx.robot_checks;
+  auto countWork = [&] {  // before a publish too: a path's shortcut budget follows the work so far
+    search_robot_checks_.fetch_add(ctx.robot_checks - counted, std::memory_order_relaxed);
+    counted = ctx.robot_checks;
+  };
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if ((setup_.stop_when_solved && solved()) || stop.stopRequested()) break;
@@ -179,6 +194,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
         }
         index_.update();
         if ((!solved() || setup_.publish_alternatives) && setup_.goal->satisfied(q)) {
+          countWork();
           if (solved()) {
             maybePublishAlternative(last, &stop);
           } else {
@@ -212,6 +228,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
     }
     index_.update();
     if (setup_.goal->satisfied(target)) {
+      countWork();
       if (solved()) {
         maybePublishAlternative(id, &stop);
       } else {
@@ -224,6 +241,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
     }
   }
   iterations_.fetch_add(done, std::memory_order_relaxed);
+  countWork();
   return done;
 }
 
@@ -251,6 +269,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
     if (!keyOf(q, state_key.data())) std::fill(state_key.begin(), state_key.end(), std::numeric_limits<double>::quiet_NaN());
     out.keys.insert(out.keys.end(), state_key.begin(), state_key.end());
   };
+  const std::uint64_t robot_checks_before = ctx.robot_checks;
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if (stop.stopRequested()) break;
@@ -300,6 +319,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
     }
   }
   iterations_.fetch_add(done, std::memory_order_relaxed);
+  search_robot_checks_.fetch_add(ctx.robot_checks - robot_checks_before, std::memory_order_relaxed);
   return done;
 }
 

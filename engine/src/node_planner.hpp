@@ -21,6 +21,7 @@
 namespace fibtree::engine {
 
 struct Problem;
+class NodePlanner;
 
 /// Makes long motion checks give up once `stop` trips (its deadline included); `stop` must
 /// outlive every check made with the context.
@@ -180,6 +181,13 @@ struct NodeSetup {
   /// seed keeps its result) before the node above sees it: a wandering RRT path crosses other
   /// robots' starts, goals and lanes, which no section search or restriction can undo (issue 13).
   bool shortcut_published = false;
+  /// ... within a share of the node's own search work so far (childShortcutBudget in
+  /// shortcut_step.hpp), not only within attempts: on drones-in-pipe, 600 attempts of long
+  /// checked segments cost the leaves most of their time (issue 13).
+  bool shortcut_within_budget = false;
+  /// The nodes below (their paths are what this node's first path is lifted from): their search
+  /// work counts as this node's for that budget. Must outlive this node.
+  std::vector<const NodePlanner*> work_children;
   /// Parallel fibrations: with probability `block_move_probability` an iteration moves only one
   /// block of coordinates (one child's, drawn uniformly) towards the sample and keeps the others
   /// at the nearest vertex's values. With all robots moving at once, extensions of a many-robot
@@ -224,6 +232,9 @@ class NodePlanner {
 
   bool solved() const { return goal_vertex_.load(std::memory_order_acquire) != kNoVertex; }
   std::uint64_t iterations() const { return iterations_.load(std::memory_order_relaxed); }
+  /// Robot checks (collision::CollisionContext::robot_checks) of this node's expand() calls and
+  /// of the nodes below it (NodeSetup::work_children) so far.
+  std::uint64_t subtreeSearchWork() const;
   std::size_t vertices() const { return store_.size(); }
   const spaces::Space& space() const { return space_; }
   const NodeSetup& setup() const { return setup_; }
@@ -289,6 +300,9 @@ class NodePlanner {
   std::atomic<bool> publishing_{false};            ///< one alternative publisher at a time
   std::atomic<std::size_t> next_alternative_at_{0};  ///< tree size at which the next one is due
   alignas(64) std::atomic<std::uint64_t> iterations_{0};  ///< added to once per quantum
+  /// Robot checks of expand() (collision::CollisionContext::robot_checks), added to once per
+  /// quantum and before each publish: the search work the child shortcut budget follows.
+  std::atomic<std::uint64_t> search_robot_checks_{0};
   std::size_t fixed_bytes_ = 0, bytes_per_vertex_ = 0;
 };
 

@@ -41,7 +41,8 @@ class Shortcutter {
         rng_(spaces::streamSeed(settings.seed, 0x5c07)),
         deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(std::min(settings.time_limit_s, 1e6)))) {
-    if (stop) ctx_.interrupt = {[](const void* t) { return static_cast<const scheduler::StopToken*>(t)->stopRequested(); }, stop};
+    // Long segments (a path's whole length) end inside the check once the budget is spent.
+    ctx_.interrupt = {[](const void* self) { return static_cast<const Shortcutter*>(self)->mustStop(); }, this};
     for (int g = 0; g < space_.groupCount(); ++g) {
       std::vector<int> axes;
       for (const auto& c : space_.components())
@@ -50,28 +51,61 @@ class Shortcutter {
       if (!axes.empty()) group_axes_.push_back(std::move(axes));
     }
   }
+  Shortcutter(const Shortcutter&) = delete;  // the interrupt points at this object
+  Shortcutter& operator=(const Shortcutter&) = delete;
 
   void run(Path& path, ShortcutResult& result) {
-    int failures = 0;
-    while (path.size() >= 3 && failures < settings_.max_failures && result.attempts < settings_.max_attempts &&
-           !outOfTime()) {
-      // Alternate the two moves; per-robot moves only make sense with more than one robot.
-      const bool partial = group_axes_.size() > 1 && (result.attempts % 2 == 1);
+    length_ = pathLength(space_, path);
+    // Big moves first: whole-team shortcuts remove the detours, per-robot ones then straighten
+    // each robot between the waits, and a last root phase joins what those left.
+    const bool team = group_axes_.size() > 1;
+    for (const bool partial : {false, true, false}) {
+      if (partial && !team) continue;
+      if (!runPhase(path, partial, result)) break;
+    }
+    result.state_checks = ctx_.state_checks;
+    result.robot_checks = ctx_.robot_checks;
+  }
+
+ private:
+  // Runs one phase until its gains flatten; false when the whole run must end.
+  bool runPhase(Path& path, bool partial, ShortcutResult& result) {
+    int failures = 0, in_window = 0;
+    double window_start = length_;
+    while (true) {
+      if (path.size() < 3 || result.attempts >= settings_.max_attempts || mustStop()) return false;
       ++result.attempts;
       const bool gained = partial ? robotShortcut(path) : rootShortcut(path);
       if (gained) {
         ++result.accepted;
         failures = 0;
-      } else {
-        ++failures;
+      } else if (++failures >= settings_.max_failures) {
+        return true;
+      }
+      if (settings_.flatten_window > 0 && ++in_window >= settings_.flatten_window) {
+        if (window_start - length_ < settings_.flatten_gain * window_start) return true;
+        window_start = length_;
+        in_window = 0;
       }
     }
   }
 
- private:
-  bool outOfTime() const { return (stop_ && stop_->stopRequested()) || Clock::now() >= deadline_; }
+  bool overBudget() const { return settings_.max_robot_checks > 0 && ctx_.robot_checks >= settings_.max_robot_checks; }
+  bool mustStop() const { return overBudget() || (stop_ && stop_->stopRequested()) || Clock::now() >= deadline_; }
 
-  bool valid(const double* a, const double* b) { return motion_.checkMotion(a, b, ctx_); }
+  // Only the robots that move along the new segment are checked: the others wait where a valid
+  // state has them (most of a coordinated path's robots wait while one or two move).
+  bool valid(const double* a, const double* b) { return !overBudget() && motion_.checkChangedMotion(a, b, ctx_); }
+  // The per-robot move: only the robots whose coordinates left the old path at a or b are
+  // checked; the others move exactly as on the old, checked segment.
+  bool validChanged(const std::vector<double>& old_a, const double* a, const std::vector<double>& old_b, const double* b) {
+    if (overBudget()) return false;
+    motion_.checker().movingRobots(old_a.data(), a, changed_a_);
+    motion_.checker().movingRobots(old_b.data(), b, changed_);
+    bool any = false;
+    for (std::size_t r = 0; r < changed_.size(); ++r) any = (changed_[r] = changed_[r] || changed_a_[r]) || any;
+    return !any || motion_.checkMotionOf(a, b, changed_, ctx_);
+  }
 
   // Two random points along the path joined straight; the pieces of the old segments they sit on
   // are re-checked as well (new segments, whatever they lie on).
@@ -91,16 +125,20 @@ class Shortcutter {
     // path[i] -> a -> b -> path[j + 1]; a and b may coincide with path[i] / path[j + 1].
     const bool keep_a = space_.distance(path[i].data(), a.data()) > 0.0;
     const bool keep_b = space_.distance(b.data(), path[j + 1].data()) > 0.0;
-    if (keep_a && !valid(path[i].data(), a.data())) return false;
+    // The long new segment first: it is the one that fails, and it fails fast (coarse states
+    // first); the two pieces of old segments are short and nearly always pass.
     if (!valid(keep_a ? a.data() : path[i].data(), b.data())) return false;
+    if (keep_a && !valid(path[i].data(), a.data())) return false;
     if (keep_b && !valid(b.data(), path[j + 1].data())) return false;
     Path next(path.begin(), path.begin() + static_cast<std::ptrdiff_t>(i) + 1);
     if (keep_a) next.push_back(a);
     if (keep_b) next.push_back(b);
     next.insert(next.end(), path.begin() + static_cast<std::ptrdiff_t>(j) + 1, path.end());
     // The replaced stretch s1..s2 became one straight segment: never longer (checked anyway).
-    if (pathLength(space_, next) > cum.back()) return false;
+    const double next_length = pathLength(space_, next);
+    if (next_length > cum.back()) return false;
     path.swap(next);
+    length_ = next_length;
     return true;
   }
 
@@ -132,13 +170,13 @@ class Shortcutter {
     }
     new_length += space_.distance(prev, path[j].data());
     if (!(new_length < old_length * (1.0 - 1e-9))) return false;
-    prev = path[i].data();
-    for (const auto& q : window) {
-      if (!valid(prev, q.data())) return false;
-      prev = q.data();
+    for (std::size_t k = i; k < j; ++k) {
+      const double* from = k == i ? path[i].data() : window[k - i - 1].data();
+      const double* to = k + 1 == j ? path[j].data() : window[k - i].data();
+      if (!validChanged(path[k], from, path[k + 1], to)) return false;
     }
-    if (!valid(prev, path[j].data())) return false;
     for (std::size_t k = i + 1; k < j; ++k) path[k] = std::move(window[k - i - 1]);
+    length_ -= old_length - new_length;
     return true;
   }
 
@@ -150,6 +188,8 @@ class Shortcutter {
   Clock::time_point deadline_;
   collision::CollisionContext ctx_;
   std::vector<std::vector<int>> group_axes_;
+  double length_ = 0.0;  ///< the path's length now (for the flatten test)
+  std::vector<char> changed_, changed_a_;  ///< validChanged's robot flags
 };
 
 }  // namespace
@@ -177,21 +217,37 @@ ShortcutResult shortcutPath(const collision::MotionValidator& motion, std::vecto
 
 namespace fibtree::engine::detail {
 
+std::uint64_t resultShortcutBudget(const Result& result, std::size_t robots) {
+  // Planners that do not count robot checks check the whole team every time.
+  const std::uint64_t search = result.collision_robot_checks > 0 ? result.collision_robot_checks
+                                                                  : result.collision_checks * robots;
+  const auto share = static_cast<std::uint64_t>(kResultShortcutShare * static_cast<double>(search));
+  return std::max<std::uint64_t>(share, kResultShortcutFloorStateChecks * robots);
+}
+
+std::uint64_t childShortcutBudget(std::uint64_t node_robot_checks, std::size_t robots) {
+  const auto share = static_cast<std::uint64_t>(kChildShortcutShare * static_cast<double>(node_robot_checks));
+  return std::clamp<std::uint64_t>(share, kChildShortcutFloorStateChecks * robots, kChildShortcutCapStateChecks * robots);
+}
+
 void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionValidator& motion,
                        std::chrono::steady_clock::time_point /*started*/, std::chrono::steady_clock::time_point deadline,
                        const scheduler::StopToken* caller, Result& result) {
   result.raw_path_length = result.path_length = pathLength(motion.checker().space(), result.path);
-  // Unset: bounded by attempts only (a seed keeps its result), within the solve's deadline.
+  if (!result.solved() || settings.paper_defaults || !settings.simplify) return;
+  // Given --simplify-time: that wall-clock bound alone. Else a share of the search's own work
+  // (counted in robot checks, so the result is a function of the seed).
   const double budget_s = settings.simplify_time_s.value_or(1e9);
-  if (!result.solved() || settings.paper_defaults || !settings.simplify || budget_s <= 0.0) return;
+  if (budget_s <= 0.0) return;
   // A token of its own (the solve's has tripped: Solved) that follows the caller's (cancel, deadline).
   scheduler::StopToken stop(caller);
   stop.setDeadline(std::min(deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                          std::chrono::duration<double>(budget_s))));
   ShortcutSettings shortcut;
   shortcut.time_limit_s = budget_s;
-  shortcut.max_attempts = 1500;
-  shortcut.max_failures = 300;
+  shortcut.max_attempts = kResultShortcutMaxAttempts;
+  shortcut.max_failures = kResultShortcutMaxFailures;
+  if (!settings.simplify_time_s) shortcut.max_robot_checks = resultShortcutBudget(result, motion.checker().robots().size());
   shortcut.seed = settings.seed;
   ShortcutResult shortened = shortcutPath(motion, result.path, shortcut, &stop);
   result.simplify_time_s = shortened.seconds;

@@ -1,17 +1,38 @@
 #pragma once
 // Internal: the shortcutting step of solve() (engine/shortcut.hpp does the work).
 #include <chrono>
+#include <cstdint>
 
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/engine/shortcut.hpp"
 
 namespace fibtree::engine::detail {
 
+// Shortcut budgets (issue 13, docs/DESIGN.md "Shortcutting the result"), in robot checks
+// (collision::CollisionContext::robot_checks), so that a seed keeps its result.
+/// The result: this share of the search's robot checks, at least the floor x robots state checks
+/// of the whole team; within kResultShortcutMaxAttempts (phases end after kResultShortcutMaxFailures
+/// attempts in a row without gain).
+inline constexpr double kResultShortcutShare = 0.1;
+inline constexpr std::uint64_t kResultShortcutFloorStateChecks = 200;
+inline constexpr std::uint64_t kResultShortcutMaxAttempts = 1500;
+inline constexpr int kResultShortcutMaxFailures = 300;
+/// A node below a parallel fibration shortcuts each path it publishes within this share of its
+/// own search's robot checks so far, clamped to [floor, cap] x its robots state checks.
+inline constexpr double kChildShortcutShare = 0.5;
+inline constexpr std::uint64_t kChildShortcutFloorStateChecks = 500;
+inline constexpr std::uint64_t kChildShortcutCapStateChecks = 20000;
+
+/// The result shortcut's work budget for a search that did `result`'s checks on `robots` robots.
+std::uint64_t resultShortcutBudget(const Result& result, std::size_t robots);
+/// A child shortcut's work budget for a node whose search did `node_robot_checks` so far.
+std::uint64_t childShortcutBudget(std::uint64_t node_robot_checks, std::size_t robots);
+
 /// Sets the result's path lengths; for a solved result (and settings.simplify, not the paper's
-/// mode) shortens its path: 1500 attempts at most (300 in a row without gain end it), within
-/// settings.simplify_time_s if set, `deadline` and the caller's token; keeps the planner's path in
-/// raw_path. Never writes to `caller`. Without simplify_time_s the result is a function of the
-/// seed (unless the deadline cuts it).
+/// mode) shortens its path: within settings.simplify_time_s if set (wall clock), else within
+/// resultShortcutBudget (work); always within kResultShortcutMaxAttempts, `deadline` and the
+/// caller's token; keeps the planner's path in raw_path. Never writes to `caller`. Without
+/// simplify_time_s the result is a function of the seed (unless the deadline cuts it).
 void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionValidator& motion,
                        std::chrono::steady_clock::time_point started, std::chrono::steady_clock::time_point deadline,
                        const scheduler::StopToken* caller, Result& result);

@@ -47,6 +47,9 @@ class CollisionContext {
 
   std::uint64_t state_checks = 0;   ///< validity checks performed
   std::uint64_t motion_checks = 0;  ///< segments checked
+  /// Robots those checks covered (a state check of k robots adds k): a work measure comparable
+  /// between a one-robot node and the whole team (the engine budgets shortcutting with it).
+  std::uint64_t robot_checks = 0;
   /// When it fires, checkMotion reports the segment invalid and validFraction stops where it got
   /// to: an interrupted check never passes a state it has not checked.
   Interrupt interrupt;
@@ -73,13 +76,19 @@ class ValidityChecker {
   bool isValid(const double* state, CollisionContext& ctx) const;
   /// The first reason a state is invalid, for messages ("robot 1 hits obstacle Wall3").
   std::string explainInvalid(const double* state) const;
+  /// isValid for a state on a segment from a valid state along which only the robots flagged in
+  /// `moving` (one flag per robot, see movingRobots) change: the others are where they were in
+  /// that valid state, so only the flagged robots meet the world, and only pairs with one of them.
+  bool isValidMoving(const double* state, const std::vector<char>& moving, CollisionContext& ctx) const;
+  /// Flags the robots whose coordinates (those of their group, time included) differ between a and b.
+  void movingRobots(const double* a, const double* b, std::vector<char>& moving) const;
 
   const spaces::Space& space() const { return space_; }
   const World& world() const { return *world_; }
   const std::vector<RobotPlacement>& robots() const { return robots_; }
 
  private:
-  bool check(const double* state, CollisionContext& ctx, std::string* why) const;
+  bool check(const double* state, CollisionContext& ctx, std::string* why, const char* moving = nullptr) const;
 
   bool hitsMoving(std::size_t robot, double time, CollisionContext& ctx, std::string* why) const;
 
@@ -90,6 +99,7 @@ class ValidityChecker {
   std::size_t link_count_ = 0;
   bool check_robot_pairs_;
   std::vector<int> time_axis_;  ///< per robot: storage index of its time, -1 when untimed
+  std::vector<std::vector<int>> robot_axes_;  ///< per robot: the storage indices of its group
   /// The world's moving obstacles, as checked (grown by moving_obstacle_step when it is > 0).
   std::vector<std::shared_ptr<const RobotModel>> moving_models_;
   std::vector<std::size_t> moving_first_link_;
@@ -123,6 +133,12 @@ class MotionValidator {
   /// as well when ctx.interrupt fires first, and when a timed robot would go back in time or
   /// faster than its speed limit (spaces::Space::reachableInTime).
   bool checkMotion(const double* a, const double* b, CollisionContext& ctx) const;
+  /// checkMotion, checking only the robots that move from a to b (and pairs with one of them):
+  /// the same answer for a valid `a`, cheaper when most robots wait (path shortcutting).
+  bool checkChangedMotion(const double* a, const double* b, CollisionContext& ctx) const;
+  /// checkMotion for the flagged robots only (and pairs with one of them), for a segment along
+  /// which every other robot waits or moves exactly as on a segment already checked.
+  bool checkMotionOf(const double* a, const double* b, const std::vector<char>& moving, CollisionContext& ctx) const;
   /// Walks a -> b from `a` in order and returns the largest fraction up to which every checked
   /// state is valid (1 when the whole segment is); `a` is assumed valid.
   double validFraction(const double* a, const double* b, CollisionContext& ctx) const;
@@ -133,6 +149,7 @@ class MotionValidator {
   double resolutionFraction() const { return resolution_fraction_; }
 
  private:
+  bool checkSegment(const double* a, const double* b, CollisionContext& ctx, const std::vector<char>* moving) const;
   std::shared_ptr<const ValidityChecker> checker_;
   double resolution_fraction_;
   std::vector<double> group_resolution_;
