@@ -224,7 +224,12 @@ bool ValidityChecker::hitsMoving(std::size_t r, double time, CollisionContext& c
 
 bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::string* why, const char* moving) const {
   ++ctx.state_checks;
-  ctx.robot_checks += moving ? static_cast<std::size_t>(std::count(moving, moving + robots_.size(), 1)) : robots_.size();
+  if (moving) {
+    for (std::size_t r = 0; r < robots_.size(); ++r)
+      if (moving[r]) ctx.link_checks += robots_[r].model->links().size();
+  } else {
+    ctx.link_checks += link_count_;
+  }
   if (!space_.isFinite(state)) {
     if (why) *why = "state has a non-finite value";
     return false;

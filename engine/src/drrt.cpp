@@ -146,7 +146,7 @@ void runDrrt(const Problem& problem, const PlannerSettings& settings, const Reso
     }
   }
 
-  // 2. Discrete RRT over the tensor product. Tree edges need robot-robot checks only (each
+  // 2. Discrete RRT over the tensor product. Tree edges need robot-link checks only (each
   // robot's motion is a roadmap edge, checked against the world); the straight connections to
   // the goal leave the roadmaps and are checked fully.
   std::vector<collision::RobotPlacement> placements;

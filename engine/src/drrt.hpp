@@ -14,7 +14,7 @@ namespace fibtree::engine::detail {
 
 /// Plans over the leaves of the decomposition tree `settings.tree` names (the scenario's, else one
 /// node per robot): a PRM per robot for `settings.drrt_roadmap_time_s` seconds (inside the time
-/// limit), then discrete-RRT coordination over their tensor product with robot-robot checks. A
+/// limit), then discrete-RRT coordination over their tensor product with robot-link checks. A
 /// tree that is not a root with leaf children covering it is bad input; a roadmap that does not
 /// join its robot's start and goal ends the solve unsolved (message "roadmap-failure: ...").
 void runDrrt(const Problem& problem, const PlannerSettings& settings, const ResolvedSettings& resolved,

@@ -394,7 +394,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   }, arenaChoice(settings));
 
   for (const auto& w : workers) result.collision_checks += w.ctx.state_checks;
-  for (const auto& w : workers) result.collision_robot_checks += w.ctx.robot_checks;
+  for (const auto& w : workers) result.collision_link_checks += w.ctx.link_checks;
   for (int i = 0; i < n; ++i) {
     std::uint64_t iterations = 0, vertices = 0;
     for (const NodePlanner* p : i == 0 ? restarts.all() : std::vector<NodePlanner*>{planners[i].get()}) {

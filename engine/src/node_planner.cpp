@@ -88,7 +88,7 @@ NodePlanner::~NodePlanner() {
 }
 
 std::uint64_t NodePlanner::subtreeSearchWork() const {
-  std::uint64_t work = search_robot_checks_.load(std::memory_order_relaxed);
+  std::uint64_t work = search_link_checks_.load(std::memory_order_relaxed);
   for (const NodePlanner* child : setup_.work_children) work += child->subtreeSearchWork();
   return work;
 }
@@ -102,8 +102,8 @@ PathSnapshot* NodePlanner::snapshotTo(VertexId goal_vertex, const scheduler::Sto
     shortcut.max_failures = 60;
     shortcut.max_attempts = 600;
     if (setup_.shortcut_within_budget)
-      shortcut.max_robot_checks = detail::childShortcutBudget(subtreeSearchWork(),
-                                                              setup_.motion->checker().robots().size());
+      shortcut.max_link_checks = detail::childShortcutBudget(subtreeSearchWork(),
+                                                              setup_.motion->checker().linkCount());
     shortcut.seed = spaces::streamSeed(setup_.shortcut_seed, path_count_.load(std::memory_order_relaxed));
     snapshot->states = shortcutPath(*setup_.motion, std::move(snapshot->states), shortcut, stop).path;
   }
@@ -158,10 +158,10 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
                          ExtendScratch& scratch, scheduler::StopToken& stop) {
   double* sample = scratch.sample.data();
   double* extended = scratch.extended.data();
-  std::uint64_t counted = ctx.robot_checks;
+  std::uint64_t counted = ctx.link_checks;
   auto countWork = [&] {  // before a publish too: a path's shortcut budget follows the work so far
-    search_robot_checks_.fetch_add(ctx.robot_checks - counted, std::memory_order_relaxed);
-    counted = ctx.robot_checks;
+    search_link_checks_.fetch_add(ctx.link_checks - counted, std::memory_order_relaxed);
+    counted = ctx.link_checks;
   };
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
@@ -269,7 +269,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
     if (!keyOf(q, state_key.data())) std::fill(state_key.begin(), state_key.end(), std::numeric_limits<double>::quiet_NaN());
     out.keys.insert(out.keys.end(), state_key.begin(), state_key.end());
   };
-  const std::uint64_t robot_checks_before = ctx.robot_checks;
+  const std::uint64_t link_checks_before = ctx.link_checks;
   std::uint64_t done = 0;
   for (; done < iterations; ++done) {
     if (stop.stopRequested()) break;
@@ -319,7 +319,7 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
     }
   }
   iterations_.fetch_add(done, std::memory_order_relaxed);
-  search_robot_checks_.fetch_add(ctx.robot_checks - robot_checks_before, std::memory_order_relaxed);
+  search_link_checks_.fetch_add(ctx.link_checks - link_checks_before, std::memory_order_relaxed);
   return done;
 }
 

@@ -232,7 +232,7 @@ class NodePlanner {
 
   bool solved() const { return goal_vertex_.load(std::memory_order_acquire) != kNoVertex; }
   std::uint64_t iterations() const { return iterations_.load(std::memory_order_relaxed); }
-  /// Robot checks (collision::CollisionContext::robot_checks) of this node's expand() calls and
+  /// Link checks (collision::CollisionContext::link_checks) of this node's expand() calls and
   /// of the nodes below it (NodeSetup::work_children) so far.
   std::uint64_t subtreeSearchWork() const;
   std::size_t vertices() const { return store_.size(); }
@@ -300,9 +300,9 @@ class NodePlanner {
   std::atomic<bool> publishing_{false};            ///< one alternative publisher at a time
   std::atomic<std::size_t> next_alternative_at_{0};  ///< tree size at which the next one is due
   alignas(64) std::atomic<std::uint64_t> iterations_{0};  ///< added to once per quantum
-  /// Robot checks of expand() (collision::CollisionContext::robot_checks), added to once per
+  /// Link checks of expand() (collision::CollisionContext::link_checks), added to once per
   /// quantum and before each publish: the search work the child shortcut budget follows.
-  std::atomic<std::uint64_t> search_robot_checks_{0};
+  std::atomic<std::uint64_t> search_link_checks_{0};
   std::size_t fixed_bytes_ = 0, bytes_per_vertex_ = 0;
 };
 

@@ -27,7 +27,7 @@ void growRootTree(NodePlanner& node, const Problem& problem, const PlannerSettin
   while (!node.solved() && !stop.stopRequested()) node.expand(settings.iterations_per_quantum, rng, ctx, scratch, stop);
 
   result.collision_checks = ctx.state_checks;
-  result.collision_robot_checks = ctx.robot_checks;
+  result.collision_link_checks = ctx.link_checks;
   result.iterations = node.iterations();
   result.vertices = node.vertices();
   result.tree_bytes = node.treeBytes();

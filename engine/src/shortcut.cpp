@@ -64,7 +64,7 @@ class Shortcutter {
       if (!runPhase(path, partial, result)) break;
     }
     result.state_checks = ctx_.state_checks;
-    result.robot_checks = ctx_.robot_checks;
+    result.link_checks = ctx_.link_checks;
   }
 
  private:
@@ -90,7 +90,7 @@ class Shortcutter {
     }
   }
 
-  bool overBudget() const { return settings_.max_robot_checks > 0 && ctx_.robot_checks >= settings_.max_robot_checks; }
+  bool overBudget() const { return settings_.max_link_checks > 0 && ctx_.link_checks >= settings_.max_link_checks; }
   bool mustStop() const { return overBudget() || (stop_ && stop_->stopRequested()) || Clock::now() >= deadline_; }
 
   // Only the robots that move along the new segment are checked: the others wait where a valid
@@ -217,17 +217,17 @@ ShortcutResult shortcutPath(const collision::MotionValidator& motion, std::vecto
 
 namespace fibtree::engine::detail {
 
-std::uint64_t resultShortcutBudget(const Result& result, std::size_t robots) {
-  // Planners that do not count robot checks check the whole team every time.
-  const std::uint64_t search = result.collision_robot_checks > 0 ? result.collision_robot_checks
-                                                                  : result.collision_checks * robots;
+std::uint64_t resultShortcutBudget(const Result& result, std::size_t links) {
+  // Planners that do not count link checks check the whole team every time.
+  const std::uint64_t search = result.collision_link_checks > 0 ? result.collision_link_checks
+                                                                  : result.collision_checks * links;
   const auto share = static_cast<std::uint64_t>(kResultShortcutShare * static_cast<double>(search));
-  return std::max<std::uint64_t>(share, kResultShortcutFloorStateChecks * robots);
+  return std::max<std::uint64_t>(share, kResultShortcutFloorStateChecks * links);
 }
 
-std::uint64_t childShortcutBudget(std::uint64_t node_robot_checks, std::size_t robots) {
-  const auto share = static_cast<std::uint64_t>(kChildShortcutShare * static_cast<double>(node_robot_checks));
-  return std::clamp<std::uint64_t>(share, kChildShortcutFloorStateChecks * robots, kChildShortcutCapStateChecks * robots);
+std::uint64_t childShortcutBudget(std::uint64_t node_link_checks, std::size_t links) {
+  const auto share = static_cast<std::uint64_t>(kChildShortcutShare * static_cast<double>(node_link_checks));
+  return std::clamp<std::uint64_t>(share, kChildShortcutFloorStateChecks * links, kChildShortcutCapStateChecks * links);
 }
 
 void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionValidator& motion,
@@ -236,7 +236,7 @@ void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionV
   result.raw_path_length = result.path_length = pathLength(motion.checker().space(), result.path);
   if (!result.solved() || settings.paper_defaults || !settings.simplify) return;
   // Given --simplify-time: that wall-clock bound alone. Else a share of the search's own work
-  // (counted in robot checks, so the result is a function of the seed).
+  // (counted in link checks, so the result is a function of the seed).
   const double budget_s = settings.simplify_time_s.value_or(1e9);
   if (budget_s <= 0.0) return;
   // A token of its own (the solve's has tripped: Solved) that follows the caller's (cancel, deadline).
@@ -247,7 +247,7 @@ void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionV
   shortcut.time_limit_s = budget_s;
   shortcut.max_attempts = kResultShortcutMaxAttempts;
   shortcut.max_failures = kResultShortcutMaxFailures;
-  if (!settings.simplify_time_s) shortcut.max_robot_checks = resultShortcutBudget(result, motion.checker().robots().size());
+  if (!settings.simplify_time_s) shortcut.max_link_checks = resultShortcutBudget(result, motion.checker().linkCount());
   shortcut.seed = settings.seed;
   ShortcutResult shortened = shortcutPath(motion, result.path, shortcut, &stop);
   result.simplify_time_s = shortened.seconds;

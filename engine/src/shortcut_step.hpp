@@ -8,25 +8,25 @@
 
 namespace fibtree::engine::detail {
 
-// Shortcut budgets (issue 13, docs/DESIGN.md "Shortcutting the result"), in robot checks
-// (collision::CollisionContext::robot_checks), so that a seed keeps its result.
-/// The result: this share of the search's robot checks, at least the floor x robots state checks
-/// of the whole team; within kResultShortcutMaxAttempts (phases end after kResultShortcutMaxFailures
+// Shortcut budgets (issue 13, docs/DESIGN.md "Shortcutting the result"), in link checks
+// (collision::CollisionContext::link_checks), so that a seed keeps its result.
+/// The result: this share of the search's link checks, at least the floor x the team's links
+/// (that many state checks of the whole team); within kResultShortcutMaxAttempts (phases end after kResultShortcutMaxFailures
 /// attempts in a row without gain).
-inline constexpr double kResultShortcutShare = 0.1;
+inline constexpr double kResultShortcutShare = 0.05;
 inline constexpr std::uint64_t kResultShortcutFloorStateChecks = 200;
 inline constexpr std::uint64_t kResultShortcutMaxAttempts = 1500;
 inline constexpr int kResultShortcutMaxFailures = 300;
 /// A node below a parallel fibration shortcuts each path it publishes within this share of its
-/// own search's robot checks so far, clamped to [floor, cap] x its robots state checks.
+/// subtree's search link checks so far, clamped to [floor, cap] x its links (state checks).
 inline constexpr double kChildShortcutShare = 0.5;
 inline constexpr std::uint64_t kChildShortcutFloorStateChecks = 500;
 inline constexpr std::uint64_t kChildShortcutCapStateChecks = 20000;
 
-/// The result shortcut's work budget for a search that did `result`'s checks on `robots` robots.
-std::uint64_t resultShortcutBudget(const Result& result, std::size_t robots);
-/// A child shortcut's work budget for a node whose search did `node_robot_checks` so far.
-std::uint64_t childShortcutBudget(std::uint64_t node_robot_checks, std::size_t robots);
+/// The result shortcut's work budget for a search that did `result`'s checks on a team of `links` links.
+std::uint64_t resultShortcutBudget(const Result& result, std::size_t links);
+/// A child shortcut's work budget for a node whose search did `node_link_checks` so far.
+std::uint64_t childShortcutBudget(std::uint64_t node_link_checks, std::size_t links);
 
 /// Sets the result's path lengths; for a solved result (and settings.simplify, not the paper's
 /// mode) shortens its path: within settings.simplify_time_s if set (wall clock), else within

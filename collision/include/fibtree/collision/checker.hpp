@@ -47,9 +47,10 @@ class CollisionContext {
 
   std::uint64_t state_checks = 0;   ///< validity checks performed
   std::uint64_t motion_checks = 0;  ///< segments checked
-  /// Robots those checks covered (a state check of k robots adds k): a work measure comparable
-  /// between a one-robot node and the whole team (the engine budgets shortcutting with it).
-  std::uint64_t robot_checks = 0;
+  /// Robot links those checks covered (a state check adds the links of the robots it checks): a
+  /// work measure comparable between a one-robot node and the whole team (the engine budgets
+  /// shortcutting with it).
+  std::uint64_t link_checks = 0;
   /// When it fires, checkMotion reports the segment invalid and validFraction stops where it got
   /// to: an interrupted check never passes a state it has not checked.
   Interrupt interrupt;
@@ -86,6 +87,8 @@ class ValidityChecker {
   const spaces::Space& space() const { return space_; }
   const World& world() const { return *world_; }
   const std::vector<RobotPlacement>& robots() const { return robots_; }
+  /// Links of all robots: what one isValid() call adds to CollisionContext::link_checks.
+  std::size_t linkCount() const { return link_count_; }
 
  private:
   bool check(const double* state, CollisionContext& ctx, std::string* why, const char* moving = nullptr) const;

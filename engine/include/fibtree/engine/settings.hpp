@@ -194,9 +194,9 @@ struct Result {
   std::uint64_t iterations = 0;
   std::uint64_t vertices = 0;
   std::uint64_t collision_checks = 0;
-  /// Robots those checks covered (collision::CollisionContext::robot_checks; Fibration-RRT and
-  /// RRT; 0 when the planner does not count them): the search work shortcutting is budgeted by.
-  std::uint64_t collision_robot_checks = 0;
+  /// Robot links those checks covered (collision::CollisionContext::link_checks; Fibration-RRT
+  /// and RRT; 0 when the planner does not count them): the search work shortcutting is budgeted by.
+  std::uint64_t collision_link_checks = 0;
   double goal_distance = 0.0;  ///< distance of the path's end to the goal (approximate results)
   std::uint64_t tree_bytes = 0;  ///< bytes the trees held at the end (the figure max_memory_mb bounds)
   // The settings the solve ran with, once resolved (caller, then scenario, then default).

@@ -10,7 +10,7 @@
 // They run in phases, big moves first: root shortcuts, then per-robot shortcuts (teams only),
 // then root shortcuts again; a phase ends when its gains flatten (max_failures attempts in a row
 // without gain, or a window of attempts that gained less than flatten_gain). The whole run ends at
-// its work budget (max_robot_checks), max_attempts, time_limit_s or `stop`, whichever comes first.
+// its work budget (max_link_checks), max_attempts, time_limit_s or `stop`, whichever comes first.
 // The first and last states never change, so the path still starts at the start and ends in the
 // goal region. Lengths are in the space's metric.
 //
@@ -30,11 +30,12 @@ struct ShortcutSettings {
   /// A phase ends after this many attempts in a row that gained nothing.
   int max_failures = 400;
   std::uint64_t max_attempts = 1u << 20;  ///< bound independent of the clock (tests use it)
-  /// Work budget in robot checks (collision::CollisionContext::robot_checks: a state check of k
-  /// robots counts k); 0: none. Polled before each segment check and every
+  /// Work budget in link checks (collision::CollisionContext::link_checks: a state check counts
+  /// the links of the robots it checks); 0: none. Polled before each segment check and every
   /// collision::Interrupt::kInterruptStride states inside one, so a run ends within
-  /// max_robot_checks + (kInterruptStride + 1) x robots; a segment cut short counts as invalid.
-  std::uint64_t max_robot_checks = 0;
+  /// max_link_checks + (kInterruptStride + 1) x the team's links; a segment cut short counts as
+  /// invalid.
+  std::uint64_t max_link_checks = 0;
   /// A phase ends when `flatten_window` attempts in a row shortened the path by less than
   /// `flatten_gain` x its length (0: no such end).
   int flatten_window = 100;
@@ -46,7 +47,7 @@ struct ShortcutResult {
   double length_before = 0.0, length_after = 0.0;
   double seconds = 0.0;
   std::uint64_t attempts = 0, accepted = 0;
-  std::uint64_t state_checks = 0, robot_checks = 0;  ///< the work spent (see max_robot_checks)
+  std::uint64_t state_checks = 0, link_checks = 0;  ///< the work spent (see max_link_checks)
 };
 
 /// Length of a path of states in the space's metric.
