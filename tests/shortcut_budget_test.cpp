@@ -77,19 +77,20 @@ TEST(ShortcutBudget, StopsWithinItsWorkBudget) {
 
 // The default rules: the result gets 5 % of the search's link checks, at least the floor of
 // team checks (planners that count no link checks count the whole team per check); a child
-// path gets half its subtree's search work, clamped to [floor, cap] checks of its links.
+// path gets twice its subtree's search work, clamped to [floor, cap] checks of its links.
 TEST(ShortcutBudget, BudgetRulesFollowTheSearchWork) {
   using namespace engine::detail;
   engine::Result r;
   r.collision_link_checks = 10'000'000;
-  EXPECT_EQ(resultShortcutBudget(r, 8), 500'000u);
+  EXPECT_EQ(resultShortcutBudget(r, 8, 0), 500'000u);
+  EXPECT_EQ(resultShortcutBudget(r, 8, 700'000), 700'000u);  // one pass over the path
   r.collision_link_checks = 100;
-  EXPECT_EQ(resultShortcutBudget(r, 8), kResultShortcutFloorStateChecks * 8);
+  EXPECT_EQ(resultShortcutBudget(r, 8, 0), kResultShortcutFloorStateChecks * 8);
   r.collision_link_checks = 0;
   r.collision_checks = 1'000'000;
-  EXPECT_EQ(resultShortcutBudget(r, 4), 200'000u);
+  EXPECT_EQ(resultShortcutBudget(r, 4, 0), 200'000u);
   EXPECT_EQ(childShortcutBudget(0, 1), kChildShortcutFloorStateChecks);
-  EXPECT_EQ(childShortcutBudget(10'000, 2), 5'000u);
+  EXPECT_EQ(childShortcutBudget(10'000, 2), 20'000u);
   EXPECT_EQ(childShortcutBudget(1'000'000'000, 1), kChildShortcutCapStateChecks);
 }
 

@@ -217,12 +217,27 @@ ShortcutResult shortcutPath(const collision::MotionValidator& motion, std::vecto
 
 namespace fibtree::engine::detail {
 
-std::uint64_t resultShortcutBudget(const Result& result, std::size_t links) {
+std::uint64_t pathLinkChecks(const collision::MotionValidator& motion, const std::vector<std::vector<double>>& path) {
+  const collision::ValidityChecker& checker = motion.checker();
+  collision::CollisionContext ctx;
+  std::vector<char> moving;
+  std::uint64_t checks = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    checker.movingRobots(path[i - 1].data(), path[i].data(), moving);
+    std::uint64_t links = 0;
+    for (std::size_t r = 0; r < moving.size(); ++r)
+      if (moving[r]) links += checker.robots()[r].model->links().size();
+    checks += links * static_cast<std::uint64_t>(motion.segmentCount(path[i - 1].data(), path[i].data(), ctx));
+  }
+  return checks;
+}
+
+std::uint64_t resultShortcutBudget(const Result& result, std::size_t links, std::uint64_t path_link_checks) {
   // Planners that do not count link checks check the whole team every time.
   const std::uint64_t search = result.collision_link_checks > 0 ? result.collision_link_checks
                                                                   : result.collision_checks * links;
   const auto share = static_cast<std::uint64_t>(kResultShortcutShare * static_cast<double>(search));
-  return std::max<std::uint64_t>(share, kResultShortcutFloorStateChecks * links);
+  return std::max({share, kResultShortcutFloorStateChecks * links, path_link_checks});
 }
 
 std::uint64_t childShortcutBudget(std::uint64_t node_link_checks, std::size_t links) {
@@ -247,7 +262,8 @@ void shortenSolvedPath(const PlannerSettings& settings, const collision::MotionV
   shortcut.time_limit_s = budget_s;
   shortcut.max_attempts = kResultShortcutMaxAttempts;
   shortcut.max_failures = kResultShortcutMaxFailures;
-  if (!settings.simplify_time_s) shortcut.max_link_checks = resultShortcutBudget(result, motion.checker().linkCount());
+  if (!settings.simplify_time_s)
+    shortcut.max_link_checks = resultShortcutBudget(result, motion.checker().linkCount(), pathLinkChecks(motion, result.path));
   shortcut.seed = settings.seed;
   ShortcutResult shortened = shortcutPath(motion, result.path, shortcut, &stop);
   result.simplify_time_s = shortened.seconds;

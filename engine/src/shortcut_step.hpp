@@ -11,7 +11,7 @@ namespace fibtree::engine::detail {
 // Shortcut budgets (issue 13, docs/DESIGN.md "Shortcutting the result"), in link checks
 // (collision::CollisionContext::link_checks), so that a seed keeps its result.
 /// The result: this share of the search's link checks, at least the floor x the team's links
-/// (that many state checks of the whole team); within kResultShortcutMaxAttempts (phases end after kResultShortcutMaxFailures
+/// (that many state checks of the whole team) and one pass over the path; within kResultShortcutMaxAttempts (phases end after kResultShortcutMaxFailures
 /// attempts in a row without gain).
 inline constexpr double kResultShortcutShare = 0.05;
 inline constexpr std::uint64_t kResultShortcutFloorStateChecks = 200;
@@ -19,12 +19,16 @@ inline constexpr std::uint64_t kResultShortcutMaxAttempts = 1500;
 inline constexpr int kResultShortcutMaxFailures = 300;
 /// A node below a parallel fibration shortcuts each path it publishes within this share of its
 /// subtree's search link checks so far, clamped to [floor, cap] x its links (state checks).
-inline constexpr double kChildShortcutShare = 0.5;
+inline constexpr double kChildShortcutShare = 2.0;
 inline constexpr std::uint64_t kChildShortcutFloorStateChecks = 500;
 inline constexpr std::uint64_t kChildShortcutCapStateChecks = 20000;
 
-/// The result shortcut's work budget for a search that did `result`'s checks on a team of `links` links.
-std::uint64_t resultShortcutBudget(const Result& result, std::size_t links);
+/// The link checks of one pass over `path` checking the robots each segment moves (as the
+/// shortcutter checks its segments).
+std::uint64_t pathLinkChecks(const collision::MotionValidator& motion, const std::vector<std::vector<double>>& path);
+/// The result shortcut's work budget for a search that did `result`'s checks on a team of `links`
+/// links, whose path takes `path_link_checks` to check once: at least that one pass.
+std::uint64_t resultShortcutBudget(const Result& result, std::size_t links, std::uint64_t path_link_checks);
 /// A child shortcut's work budget for a node whose search did `node_link_checks` so far.
 std::uint64_t childShortcutBudget(std::uint64_t node_link_checks, std::size_t links);
 
