@@ -238,9 +238,18 @@ int runList() {
 }
 
 // The `path` of a result file as root states; returns an exit code (0 when it could be read).
-int readResultPath(const std::string& result_file, const engine::Problem& problem, std::vector<std::vector<double>>& states) {
+// With `status`, also the result's status (Exact when the file has none a fibtree result would).
+int readResultPath(const std::string& result_file, const engine::Problem& problem, std::vector<std::vector<double>>& states,
+                   engine::Status* status = nullptr) {
   try {
-    states = cli::resultPath(cli::readResultFile(result_file), problem, result_file);
+    const nlohmann::json result = cli::readResultFile(result_file);
+    states = cli::resultPath(result, problem, result_file);
+    if (status) {
+      *status = engine::Status::Exact;
+      const auto it = result.find("status");
+      for (int k = 0; it != result.end() && it->is_string() && k <= static_cast<int>(engine::Status::InternalError); ++k)
+        if (it->get<std::string>() == engine::toString(static_cast<engine::Status>(k))) *status = static_cast<engine::Status>(k);
+    }
   } catch (const cli::InputError& e) {
     return badInput(e.what());
   }
@@ -248,18 +257,23 @@ int readResultPath(const std::string& result_file, const engine::Problem& proble
 }
 
 int runRender(const std::string& scenario, const std::string& result_file, const std::string& out_dir, int frames,
-              const std::string& data_dir) {
+              const std::string& from_text, const std::string& data_dir) {
+  cli::ViewFrom from = cli::ViewFrom::Auto;
+  try {
+    from = cli::parseViewFrom(from_text);
+  } catch (const std::invalid_argument& e) {
+    return badInput(e.what());
+  }
   const engine::Problem problem = loadScenario(scenario, data_dir);
   engine::Result result;
-  if (const int code = readResultPath(result_file, problem, result.path)) return code;
+  if (const int code = readResultPath(result_file, problem, result.path, &result.status)) return code;
   if (result.path.empty()) return badInput(result_file + ": path: is empty, nothing to render");
   result.planner = "render of " + result_file;
-  result.status = engine::Status::Exact;
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) return badInput("--out: cannot create the folder " + out_dir + " (" + ec.message() + ")");
-  cli::writeSceneSvg(problem, result, (std::filesystem::path(out_dir) / "scene.svg").string());
-  const auto files = cli::writeRenderFrames(problem, result, out_dir, frames);
+  cli::writeSceneSvg(problem, result, (std::filesystem::path(out_dir) / "scene.svg").string(), nullptr, "", from);
+  const auto files = cli::writeRenderFrames(problem, result, out_dir, frames, from);
   std::printf("wrote %s/scene.svg and %zu frames (%s ... %s)\n", out_dir.c_str(), files.size(), files.front().c_str(),
               files.back().c_str());
   return 0;
@@ -392,13 +406,15 @@ int main(int argc, char** argv) {
   check_cmd->add_option("--resolution", check_resolution, "Check step as a fraction of each robot's extent");
   check_cmd->add_option("--data-dir", check_data_dir, "Folder that scenario file names resolve against");
 
-  std::string render_scenario, render_result, render_out = "render", render_data_dir;
+  std::string render_scenario, render_result, render_out = "render", render_data_dir, render_from = "auto";
   int render_frames = 24;
   auto* render_cmd = app.add_subcommand("render", "Draw a result's path as one SVG per evenly spaced moment");
   render_cmd->add_option("scenario", render_scenario, "Built-in scenario name or YAML file")->required();
   render_cmd->add_option("result", render_result, "Result JSON (only its 'path' key is read)")->required();
   render_cmd->add_option("--out", render_out, "Output folder (default render/)");
   render_cmd->add_option("--frames", render_frames, "Number of frames (default 24)")->check(numberAtLeast(1, true));
+  render_cmd->add_option("--from", render_from,
+                         "Side the pictures are seen from: auto (default; above, or a wall task face on), +z, -z, +x, -x, +y, -y");
   render_cmd->add_option("--data-dir", render_data_dir, "Folder that scenario file names resolve against");
 
   std::string view_scenario, view_result, view_out = "view.html", view_data_dir;
@@ -465,7 +481,7 @@ int main(int argc, char** argv) {
       std::fputs((tree_dot ? tree.dot() : tree.describe()).c_str(), stdout);
       return 0;
     }
-    if (*render_cmd) return runRender(render_scenario, render_result, render_out, render_frames, render_data_dir);
+    if (*render_cmd) return runRender(render_scenario, render_result, render_out, render_frames, render_from, render_data_dir);
     if (*view_cmd) {
       view.result_file = view_result;
       view.max_bytes = static_cast<std::size_t>(std::min(view_max_mb, 1e6) * (1 << 20));

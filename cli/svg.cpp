@@ -97,7 +97,41 @@ void beginSvg(std::ostringstream& s, double width, double height) {
     << "<rect x=\"0\" y=\"0\" width=\"" << px(width) << "\" height=\"" << px(height) << "\" fill=\"white\"/>\n";
 }
 
-// ---- footprints: what a shape covers seen from +z ---------------------------------------------
+// ---- the view: an orthographic projection along one world axis ---------------------------------
+
+/// World points to picture coordinates (right, up), before scaling to pixels. Side views keep z up;
+/// the tick labels show world coordinates (`right_sign` = -1: they decrease to the right).
+struct Projection {
+  Eigen::Vector3d right = Eigen::Vector3d::UnitX(), up = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d toward_camera = Eigen::Vector3d::UnitZ();
+  double right_sign = 1.0, up_sign = 1.0;
+  const char* right_axis = "x";
+  const char* up_axis = "y";
+  const char* name = "+z";
+  Vec2 operator()(const Eigen::Vector3d& p) const { return {right.dot(p), up.dot(p)}; }
+  bool fromAbove() const { return std::abs(toward_camera.z()) > 0.5; }
+};
+
+Projection projectionFrom(ViewFrom from) {
+  using V = Eigen::Vector3d;
+  Projection p;
+  auto set = [&p](V right, V up, V toward, double rs, double us, const char* ra, const char* ua, const char* name) {
+    p.right = right, p.up = up, p.toward_camera = toward, p.right_sign = rs, p.up_sign = us;
+    p.right_axis = ra, p.up_axis = ua, p.name = name;
+  };
+  switch (from) {
+    case ViewFrom::Auto:
+    case ViewFrom::PlusZ: break;
+    case ViewFrom::MinusZ: set(-V::UnitX(), V::UnitY(), -V::UnitZ(), -1, 1, "x", "y", "-z"); break;
+    case ViewFrom::PlusX: set(V::UnitY(), V::UnitZ(), V::UnitX(), 1, 1, "y", "z", "+x"); break;
+    case ViewFrom::MinusX: set(-V::UnitY(), V::UnitZ(), -V::UnitX(), -1, 1, "y", "z", "-x"); break;
+    case ViewFrom::PlusY: set(-V::UnitX(), V::UnitZ(), V::UnitY(), -1, 1, "x", "z", "+y"); break;
+    case ViewFrom::MinusY: set(V::UnitX(), V::UnitZ(), -V::UnitY(), 1, 1, "x", "z", "-y"); break;
+  }
+  return p;
+}
+
+// ---- footprints: what a shape covers in the view ------------------------------------------------
 
 struct Footprint {
   enum class Kind { Circle, Polygon, Triangles };
@@ -145,17 +179,16 @@ constexpr int kCircleSamples = 32;
 // Above this, a mesh is drawn as its projected hull: every triangle would bloat the file.
 constexpr std::size_t kMaxDrawnTriangles = 20000;
 
-/// Points of the circle of `radius` about `centre` in the plane spanned by e1, e2, projected to xy.
-void addCircle(std::vector<Vec2>& out, const Eigen::Vector3d& centre, const Eigen::Vector3d& e1, const Eigen::Vector3d& e2,
-               double radius) {
+/// Points of the circle of `radius` about `centre` in the plane spanned by e1, e2, projected.
+void addCircle(std::vector<Vec2>& out, const Projection& proj, const Eigen::Vector3d& centre, const Eigen::Vector3d& e1,
+               const Eigen::Vector3d& e2, double radius) {
   for (int i = 0; i < kCircleSamples; ++i) {
     const double u = 2.0 * std::numbers::pi * i / kCircleSamples;
-    const Eigen::Vector3d q = centre + radius * (std::cos(u) * e1 + std::sin(u) * e2);
-    out.emplace_back(q.x(), q.y());
+    out.push_back(proj(centre + radius * (std::cos(u) * e1 + std::sin(u) * e2)));
   }
 }
 
-Footprint footprint(const collision::Shape& shape, const Eigen::Isometry3d& pose) {
+Footprint footprint(const collision::Shape& shape, const Eigen::Isometry3d& pose, const Projection& proj) {
   using Type = collision::Shape::Type;
   Footprint f;
   const Eigen::Vector3d origin = pose.translation();
@@ -163,15 +196,15 @@ Footprint footprint(const collision::Shape& shape, const Eigen::Isometry3d& pose
   switch (shape.type) {
     case Type::Sphere:
       f.kind = Footprint::Kind::Circle;
-      f.centre = origin.head<2>();
+      f.centre = proj(origin);
       f.radius = shape.radius;
       return f;
     case Type::Cylinder:
     case Type::Capsule: {
-      // Upright (the usual disk robot or pillar): exactly a circle.
-      if (std::abs(axis.z()) > 0.9999) {
+      // Seen along its axis (the usual disk robot or pillar from above): exactly a circle.
+      if (std::abs(axis.dot(proj.toward_camera)) > 0.9999) {
         f.kind = Footprint::Kind::Circle;
-        f.centre = origin.head<2>();
+        f.centre = proj(origin);
         f.radius = shape.radius;
         return f;
       }
@@ -179,11 +212,11 @@ Footprint footprint(const collision::Shape& shape, const Eigen::Isometry3d& pose
       const Eigen::Vector3d a = origin - 0.5 * shape.length * axis, b = origin + 0.5 * shape.length * axis;
       if (shape.type == Type::Cylinder) {
         const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
-        addCircle(pts, a, e1, e2, shape.radius);
-        addCircle(pts, b, e1, e2, shape.radius);
+        addCircle(pts, proj, a, e1, e2, shape.radius);
+        addCircle(pts, proj, b, e1, e2, shape.radius);
       } else {  // a capsule's end spheres project to discs
-        addCircle(pts, a, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), shape.radius);
-        addCircle(pts, b, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), shape.radius);
+        addCircle(pts, proj, a, proj.right, proj.up, shape.radius);
+        addCircle(pts, proj, b, proj.right, proj.up, shape.radius);
       }
       f.points = convexHull(std::move(pts));
       return f;
@@ -192,8 +225,7 @@ Footprint footprint(const collision::Shape& shape, const Eigen::Isometry3d& pose
       std::vector<Vec2> pts;
       for (int i = 0; i < 8; ++i) {
         const Eigen::Vector3d corner(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
-        const Eigen::Vector3d q = pose * corner.cwiseProduct(shape.box_size);
-        pts.emplace_back(q.x(), q.y());
+        pts.push_back(proj(pose * corner.cwiseProduct(shape.box_size)));
       }
       f.points = convexHull(std::move(pts));
       return f;
@@ -202,11 +234,11 @@ Footprint footprint(const collision::Shape& shape, const Eigen::Isometry3d& pose
       if (shape.triangles.size() <= kMaxDrawnTriangles) {
         f.kind = Footprint::Kind::Triangles;
         for (const auto& t : shape.triangles)
-          for (int k = 0; k < 3; ++k) f.points.push_back((pose * shape.vertices[t[k]]).head<2>());
+          for (int k = 0; k < 3; ++k) f.points.push_back(proj(pose * shape.vertices[t[k]]));
         return f;
       }
       std::vector<Vec2> pts;
-      for (const auto& v : shape.vertices) pts.push_back((pose * v).head<2>());
+      for (const auto& v : shape.vertices) pts.push_back(proj(pose * v));
       f.points = convexHull(std::move(pts));
       return f;
     }
@@ -252,12 +284,86 @@ void drawFootprint(std::ostringstream& s, const Footprint& f, const View& view, 
   }
 }
 
-std::vector<Footprint> robotFootprints(const engine::RobotInstance& robot, const std::vector<double>& state) {
+/// Every link of `model` at `state` (the model's own layout), posed by forward kinematics.
+std::vector<Footprint> modelFootprints(const collision::RobotModel& model, const double* state, const Projection& proj) {
   std::vector<Footprint> out;
-  std::vector<Eigen::Isometry3d> poses(robot.model->links().size());
-  robot.model->linkPoses(state.data() + robot.state_offset, poses.data());
-  for (std::size_t l = 0; l < poses.size(); ++l) out.push_back(footprint(robot.model->links()[l].shape, poses[l]));
+  std::vector<Eigen::Isometry3d> poses(model.links().size());
+  model.linkPoses(state, poses.data());
+  for (std::size_t l = 0; l < poses.size(); ++l) out.push_back(footprint(model.links()[l].shape, poses[l], proj));
   return out;
+}
+
+std::vector<Footprint> robotFootprints(const engine::RobotInstance& robot, const std::vector<double>& state,
+                                       const Projection& proj) {
+  return modelFootprints(*robot.model, state.data() + robot.state_offset, proj);
+}
+
+/// A robot with a driven joint chain below its base: its path is also drawn at the chain's last
+/// frame (a serial arm's end effector), where fixed-base arms do all their moving.
+bool hasArm(const collision::RobotModel& model) {
+  return std::any_of(model.joints().begin(), model.joints().end(), [](const collision::Joint& j) { return j.driven; });
+}
+
+Eigen::Vector3d endEffector(const collision::RobotModel& model, const double* state) {
+  std::vector<Eigen::Isometry3d> frames(model.joints().size() + 1);
+  model.framePoses(state, frames.data());
+  return frames.back().translation();
+}
+
+/// States along `path` with `substeps` per segment on the space's geodesic (cars drive curves).
+template <class Visit>
+void alongPath(const engine::Problem& problem, const std::vector<std::vector<double>>& path, int substeps, Visit visit) {
+  std::vector<double> q(problem.space.storageSize());
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (i == 0) {
+      visit(path[0].data());
+      continue;
+    }
+    for (int k = 1; k <= substeps; ++k) {
+      problem.space.interpolate(path[i - 1].data(), path[i].data(), static_cast<double>(k) / substeps, q.data());
+      visit(q.data());
+    }
+  }
+}
+
+/// The view Auto means for `problem`: from above when a base moves; otherwise along the axis on
+/// which the arms' end effectors spread least (their TCP boxes when the scenario gives them, else
+/// their start and goal positions: a wall task is seen face on), from the side of the arms' bases.
+ViewFrom autoView(const engine::Problem& problem) {
+  bool any_arm = false, any_box = false;
+  for (const auto& r : problem.robots) {
+    if (r.model->translationDims() > 0) return ViewFrom::PlusZ;
+    any_arm = any_arm || hasArm(*r.model);
+    any_box = any_box || r.tcp_lower.size() == 3;
+  }
+  if (!any_arm) return ViewFrom::PlusZ;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  Eigen::Vector3d tcp_sum = Eigen::Vector3d::Zero(), base_sum = Eigen::Vector3d::Zero();
+  for (const auto& r : problem.robots) {
+    if (!hasArm(*r.model)) continue;
+    for (const auto* q : {&problem.start, &problem.goal}) {
+      const Eigen::Vector3d e = endEffector(*r.model, q->data() + r.state_offset);
+      tcp_sum += e, base_sum += r.model->basePosition(q->data() + r.state_offset);
+      if (!any_box) lo = lo.cwiseMin(e), hi = hi.cwiseMax(e);
+    }
+    if (any_box && r.tcp_lower.size() == 3 && r.tcp_upper.size() == 3) {
+      lo = lo.cwiseMin(Eigen::Vector3d(r.tcp_lower[0], r.tcp_lower[1], r.tcp_lower[2]));
+      hi = hi.cwiseMax(Eigen::Vector3d(r.tcp_upper[0], r.tcp_upper[1], r.tcp_upper[2]));
+    }
+  }
+  int axis = 0;
+  (hi - lo).minCoeff(&axis);
+  if (axis == 2) return ViewFrom::PlusZ;
+  const bool bases_below = base_sum[axis] <= tcp_sum[axis];  // the camera on the bases' side
+  if (axis == 0) return bases_below ? ViewFrom::MinusX : ViewFrom::PlusX;
+  return bases_below ? ViewFrom::MinusY : ViewFrom::PlusY;
+}
+
+/// The time of a root state: the first timed robot's time coordinate (NaN when none has one).
+double stateTime(const engine::Problem& problem, const double* state) {
+  for (int g = 0; g < problem.space.groupCount(); ++g)
+    if (const int axis = problem.space.timeAxis(g); axis >= 0) return state[axis];
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 double robotsLowestZ(const engine::Problem& problem) {
@@ -279,57 +385,99 @@ double robotsLowestZ(const engine::Problem& problem) {
 bool isFloor(const collision::Obstacle& o, double robots_lowest_z, const Vec2& workspace) {
   const Eigen::Vector3d size = o.aabb_hi - o.aabb_lo;
   if (o.aabb_hi.z() <= robots_lowest_z + 1e-9) return true;
-  return o.shape.type == collision::Shape::Type::Box && size.z() <= 0.1 + 1e-9 && size.x() > 0.8 * workspace.x() &&
+  return o.shape.type == collision::Shape::Type::Box && workspace.minCoeff() > 0.0 && size.z() <= 0.1 + 1e-9 &&
+         size.x() > 0.8 * workspace.x() &&
          size.y() > 0.8 * workspace.y();
 }
 
 }  // namespace
 
+ViewFrom parseViewFrom(std::string_view text) {
+  static constexpr std::pair<std::string_view, ViewFrom> kNames[] = {
+      {"auto", ViewFrom::Auto},   {"+z", ViewFrom::PlusZ},   {"z", ViewFrom::PlusZ}, {"-z", ViewFrom::MinusZ},
+      {"+x", ViewFrom::PlusX},    {"x", ViewFrom::PlusX},    {"-x", ViewFrom::MinusX}, {"+y", ViewFrom::PlusY},
+      {"y", ViewFrom::PlusY},     {"-y", ViewFrom::MinusY}};
+  for (const auto& [name, from] : kNames)
+    if (name == text) return from;
+  throw std::invalid_argument("--from: '" + std::string(text) + "' is not one of auto, +z, -z, +x, -x, +y, -y");
+}
+
 void writeSceneSvg(const engine::Problem& problem, const engine::Result& result, const std::string& path,
-                   const std::vector<double>* robots_at, const std::string& caption) {
+                   const std::vector<double>* robots_at, const std::string& caption, ViewFrom from) {
   // ---- what to draw, and the scene's extent ----
+  const Projection proj = projectionFrom(from == ViewFrom::Auto ? autoView(problem) : from);
   Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const auto& r : problem.robots) {
-    const int o = r.state_offset;
-    lo = lo.cwiseMin(Vec2(problem.space.lowerBound(o), problem.space.lowerBound(o + 1)));
-    hi = hi.cwiseMax(Vec2(problem.space.upperBound(o), problem.space.upperBound(o + 1)));
-  }
-  const Vec2 workspace = (hi - lo).cwiseMax(Vec2::Zero());
-  const double lowest = robotsLowestZ(problem);
-  std::vector<Footprint> obstacles;
-  if (problem.world)
-    for (const auto& o : problem.world->obstacles())
-      if (!isFloor(o, lowest, workspace)) obstacles.push_back(footprint(o.shape, o.pose));
-  std::vector<std::vector<Footprint>> at_start, at_goal;
-  std::vector<std::vector<Vec2>> paths;
-  for (const auto& r : problem.robots) {
-    at_start.push_back(robotFootprints(r, problem.start));
-    at_goal.push_back(robotFootprints(r, problem.goal));
-    // Sample every segment along the space's geodesic: cars drive curves, not chords.
-    std::vector<Vec2> trace;
-    std::vector<double> q(problem.space.storageSize());
-    constexpr int kSubsteps = 16;
-    for (std::size_t i = 0; i < result.path.size(); ++i) {
-      const int steps = i == 0 ? 1 : kSubsteps;
-      for (int k = 1; k <= steps; ++k) {
-        if (i == 0)
-          q = result.path[0];
-        else
-          problem.space.interpolate(result.path[i - 1].data(), result.path[i].data(), static_cast<double>(k) / steps, q.data());
-        trace.push_back(r.model->basePosition(q.data() + r.state_offset).head<2>());
+  // Robots whose base translates span their bounds (the arena); fixed arms only what they reach.
+  Vec2 workspace = Vec2::Zero();  // planar extent of the translating bases, for telling floors apart
+  {
+    Eigen::Vector3d wlo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), whi = -wlo;
+    for (const auto& r : problem.robots) {
+      const int dims = r.model->translationDims();
+      if (dims < 2) continue;
+      const int o = r.state_offset;
+      const double z = r.model->basePosition(problem.start.data() + o).z();
+      const Eigen::Vector3d blo(problem.space.lowerBound(o), problem.space.lowerBound(o + 1),
+                                dims > 2 ? problem.space.lowerBound(o + 2) : z);
+      const Eigen::Vector3d bhi(problem.space.upperBound(o), problem.space.upperBound(o + 1),
+                                dims > 2 ? problem.space.upperBound(o + 2) : z);
+      wlo = wlo.cwiseMin(blo), whi = whi.cwiseMax(bhi);
+      for (int c = 0; c < 8; ++c) {
+        const Vec2 p = proj(Eigen::Vector3d(c & 1 ? bhi.x() : blo.x(), c & 2 ? bhi.y() : blo.y(), c & 4 ? bhi.z() : blo.z()));
+        lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
       }
     }
-    paths.push_back(std::move(trace));
+    if (wlo.allFinite()) workspace = (whi - wlo).head<2>().cwiseMax(Vec2::Zero());
   }
-  for (const auto& f : obstacles) f.bounds(lo, hi);
+  const double lowest = robotsLowestZ(problem);
+  std::vector<Footprint> obstacles;
+  std::vector<double> obstacle_near;
+  if (problem.world)
+    for (const auto& o : problem.world->obstacles())
+      if (!isFloor(o, lowest, workspace)) {
+        obstacles.push_back(footprint(o.shape, o.pose, proj));
+        // How near the camera the obstacle reaches: its box's corner furthest along the view.
+        obstacle_near.push_back(proj.toward_camera.cwiseMax(Eigen::Vector3d::Zero()).dot(o.aabb_hi) +
+                                proj.toward_camera.cwiseMin(Eigen::Vector3d::Zero()).dot(o.aabb_lo));
+      }
+  // Moving obstacles: where they are at the drawn state's time, or at both ends of their motion.
+  std::vector<Footprint> movers_now, movers_ends;
+  if (problem.world) {
+    const double t = robots_at ? stateTime(problem, robots_at->data()) : std::numeric_limits<double>::quiet_NaN();
+    for (const auto& m : problem.world->moving()) {
+      if (std::isfinite(t)) {
+        std::vector<double> q(m.start.size());
+        m.stateAt(t, q.data());
+        for (auto& f : modelFootprints(*m.model, q.data(), proj)) movers_now.push_back(std::move(f));
+      }
+      for (const auto* q : {&m.start, &m.goal})
+        for (auto& f : modelFootprints(*m.model, q->data(), proj)) movers_ends.push_back(std::move(f));
+    }
+  }
+  std::vector<std::vector<Footprint>> at_start, at_goal;
+  std::vector<std::vector<Vec2>> base_paths, tip_paths;
+  for (const auto& r : problem.robots) {
+    at_start.push_back(robotFootprints(r, problem.start, proj));
+    at_goal.push_back(robotFootprints(r, problem.goal, proj));
+    std::vector<Vec2> base_trace, tip_trace;
+    const bool base_moves = r.model->translationDims() > 0, arm = hasArm(*r.model);
+    alongPath(problem, result.path, 16, [&](const double* q) {
+      if (base_moves) base_trace.push_back(proj(r.model->basePosition(q + r.state_offset)));
+      if (arm) tip_trace.push_back(proj(endEffector(*r.model, q + r.state_offset)));
+    });
+    base_paths.push_back(std::move(base_trace));
+    tip_paths.push_back(std::move(tip_trace));
+  }
+  for (const auto* set : {&obstacles, &movers_ends})
+    for (const auto& f : *set) f.bounds(lo, hi);
   for (const auto* set : {&at_start, &at_goal})
     for (const auto& robot : *set)
       for (const auto& f : robot) f.bounds(lo, hi);
-  for (const auto& trace : paths)
-    for (const Vec2& p : trace) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
+  for (const auto* set : {&base_paths, &tip_paths})
+    for (const auto& trace : *set)
+      for (const Vec2& p : trace) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
   if (!lo.allFinite() || !hi.allFinite()) lo = Vec2::Zero(), hi = Vec2::Ones();
   Vec2 extent = hi - lo;
   const double pad = 0.03 * std::max({extent.x(), extent.y(), 1e-9});
@@ -346,7 +494,7 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
   view.ymax = hi.y();
   const double plot_w = extent.x() * view.scale, plot_h = extent.y() * view.scale;
   const double legend_x = view.left + plot_w + 24.0;
-  std::size_t longest_name = 12;
+  std::size_t longest_name = problem.world && !problem.world->moving().empty() ? 27 : 19;  // the key's entries
   for (const auto& r : problem.robots) longest_name = std::max(longest_name, r.name.size());
   const double width = legend_x + 40.0 + 7.5 * static_cast<double>(longest_name) + 20.0;
   const double height = std::max(view.top + plot_h + 60.0, view.top + 40.0 + 22.0 * (problem.robots.size() + 3));
@@ -360,7 +508,7 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
     << " &#8211; " << escapeXml(engine::toString(result.status)) << "</text>\n";
   s << "<text x=\"" << px(view.left) << "\" y=\"46\" font-size=\"12\" fill=\"#555\">" << problem.robots.size()
     << " robots, " << problem.space.dof() << " DoF, " << time_buf << ", path of " << result.path.size()
-    << " states; seen from +z" << (caption.empty() ? "" : "; ") << escapeXml(caption) << "</text>\n";
+    << " states; seen from " << proj.name << (caption.empty() ? "" : "; ") << escapeXml(caption) << "</text>\n";
 
   // Grid and axis ticks, in world units.
   const double step = niceStep(std::max(extent.x(), extent.y()), 8);
@@ -377,10 +525,31 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
   }
   s << "</g>\n";
 
-  s << "<g fill=\"#9e9e9e\" stroke=\"#616161\" stroke-width=\"1\">\n";
-  for (const auto& f : obstacles)
-    drawFootprint(s, f, view, f.kind == Footprint::Kind::Triangles ? "stroke=\"none\"" : "");
-  s << "</g>\n";
+  // Obstacles far from the camera first and lighter, near ones last and darker (a wall behind a
+  // maze stays behind it); all one grey when they reach equally near, as flat scenes from above do.
+  {
+    std::vector<std::size_t> order(obstacles.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return obstacle_near[a] < obstacle_near[b]; });
+    const auto [near_lo, near_hi] = std::minmax_element(obstacle_near.begin(), obstacle_near.end());
+    const double span = obstacles.empty() ? 0.0 : *near_hi - *near_lo;
+    s << "<g stroke=\"#616161\" stroke-width=\"1\">\n";
+    for (const std::size_t i : order) {
+      char fill[40];
+      const int grey = span > 1e-9 ? static_cast<int>(std::lround(225.0 - 90.0 * (obstacle_near[i] - *near_lo) / span)) : 158;
+      std::snprintf(fill, sizeof fill, "fill=\"#%02x%02x%02x\"", grey, grey, grey);
+      drawFootprint(s, obstacles[i], view, std::string(fill) + (obstacles[i].kind == Footprint::Kind::Triangles ? " stroke=\"none\"" : ""));
+    }
+    s << "</g>\n";
+  }
+  if (!movers_ends.empty()) {
+    // Both ends of each moving obstacle's motion as outlines; solid where it is at this frame.
+    s << "<g id=\"moving\">\n";
+    for (const auto& f : movers_ends)
+      drawFootprint(s, f, view, "fill=\"#616161\" fill-opacity=\"0.06\" stroke=\"#616161\" stroke-width=\"1\" stroke-dasharray=\"3 3\"");
+    for (const auto& f : movers_now) drawFootprint(s, f, view, "fill=\"#616161\" fill-opacity=\"0.8\" stroke=\"#333\"");
+    s << "</g>\n";
+  }
 
   // Layers across robots: starts, then goals, then paths. Robots often swap places, and a goal
   // outline must stay visible on top of another robot's filled start.
@@ -398,24 +567,30 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
                                     "\" stroke-width=\"2\" stroke-dasharray=\"6 4\"");
   }
   s << "</g>\n<g id=\"paths\">\n";
-  for (std::size_t r = 0; r < problem.robots.size(); ++r) {
-    const std::string c = colour(r);
-    if (!paths[r].empty()) {
-      s << "<polyline fill=\"none\" stroke=\"" << c
-        << "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"";
-      for (std::size_t i = 0; i < paths[r].size(); ++i) {
-        const Vec2 p = view(paths[r][i]);
-        s << (i ? " " : "") << px(p.x()) << "," << px(p.y());
-      }
-      s << "\"/>\n";
+  auto polyline = [&](const std::vector<Vec2>& trace, const std::string& c, const char* extra) {
+    if (trace.empty()) return;
+    s << "<polyline fill=\"none\" stroke=\"" << c << "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\""
+      << extra << " points=\"";
+    for (std::size_t i = 0; i < trace.size(); ++i) {
+      const Vec2 p = view(trace[i]);
+      s << (i ? " " : "") << px(p.x()) << "," << px(p.y());
     }
+    s << "\"/>\n";
+  };
+  const bool any_base = std::any_of(base_paths.begin(), base_paths.end(), [](const auto& t) { return !t.empty(); });
+  const bool any_tip = std::any_of(tip_paths.begin(), tip_paths.end(), [](const auto& t) { return !t.empty(); });
+  // End-effector paths are dashed only beside base paths, to tell the two apart.
+  const char* tip_style = any_base ? " stroke-dasharray=\"5 3\"" : "";
+  for (std::size_t r = 0; r < problem.robots.size(); ++r) {
+    polyline(base_paths[r], colour(r), "");
+    polyline(tip_paths[r], colour(r), tip_style);
   }
   s << "</g>\n";
   if (robots_at) {
     s << "<g id=\"robots\">\n";
     for (std::size_t r = 0; r < problem.robots.size(); ++r) {
       const std::string c = colour(r);
-      for (const auto& f : robotFootprints(problem.robots[r], *robots_at))
+      for (const auto& f : robotFootprints(problem.robots[r], *robots_at, proj))
         drawFootprint(s, f, view, "fill=\"" + c + "\" fill-opacity=\"0.75\" stroke=\"#222\" stroke-width=\"1\"");
     }
     s << "</g>\n";
@@ -429,19 +604,20 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
     const double X = view(Vec2(x, 0)).x(), Y = view.top + plot_h;
     s << "<line x1=\"" << px(X) << "\" y1=\"" << px(Y) << "\" x2=\"" << px(X) << "\" y2=\"" << px(Y + 5)
       << "\" stroke=\"#333\"/>\n";
-    s << "<text x=\"" << px(X) << "\" y=\"" << px(Y + 18) << "\" text-anchor=\"middle\">" << label(x) << "</text>\n";
+    s << "<text x=\"" << px(X) << "\" y=\"" << px(Y + 18) << "\" text-anchor=\"middle\">" << label(proj.right_sign * x)
+      << "</text>\n";
   }
   for (double y : ticks(lo.y(), hi.y(), step)) {
     const double Y = view(Vec2(0, y)).y();
     s << "<line x1=\"" << px(view.left - 5) << "\" y1=\"" << px(Y) << "\" x2=\"" << px(view.left) << "\" y2=\""
       << px(Y) << "\" stroke=\"#333\"/>\n";
-    s << "<text x=\"" << px(view.left - 8) << "\" y=\"" << px(Y + 4) << "\" text-anchor=\"end\">" << label(y)
-      << "</text>\n";
+    s << "<text x=\"" << px(view.left - 8) << "\" y=\"" << px(Y + 4) << "\" text-anchor=\"end\">"
+      << label(proj.up_sign * y) << "</text>\n";
   }
   s << "<text x=\"" << px(view.left + plot_w / 2) << "\" y=\"" << px(view.top + plot_h + 38)
-    << "\" text-anchor=\"middle\" font-size=\"12\">x (m)</text>\n";
+    << "\" text-anchor=\"middle\" font-size=\"12\">" << proj.right_axis << " (m)</text>\n";
   s << "<text transform=\"translate(" << px(view.left - 48) << " " << px(view.top + plot_h / 2)
-    << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"12\">y (m)</text>\n";
+    << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"12\">" << proj.up_axis << " (m)</text>\n";
   s << "</g>\n";
 
   // Legend: one entry per robot, then the key to start/goal/path styles.
@@ -464,9 +640,22 @@ void writeSceneSvg(const engine::Problem& problem, const engine::Result& result,
     << "stroke=\"#555\" stroke-width=\"1.5\" stroke-dasharray=\"6 4\"/>\n"
     << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">goal</text>\n";
   ly += 20.0;
-  s << "<line x1=\"" << px(legend_x) << "\" y1=\"" << px(ly - 4) << "\" x2=\"" << px(legend_x + 28) << "\" y2=\""
-    << px(ly - 4) << "\" stroke=\"#555\" stroke-width=\"2\"/>\n"
-    << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">path (base)</text>\n";
+  if (any_base || !any_tip) {
+    s << "<line x1=\"" << px(legend_x) << "\" y1=\"" << px(ly - 4) << "\" x2=\"" << px(legend_x + 28) << "\" y2=\""
+      << px(ly - 4) << "\" stroke=\"#555\" stroke-width=\"2\"/>\n"
+      << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">path (base)</text>\n";
+    ly += 20.0;
+  }
+  if (any_tip)
+    s << "<line x1=\"" << px(legend_x) << "\" y1=\"" << px(ly - 4) << "\" x2=\"" << px(legend_x + 28) << "\" y2=\""
+      << px(ly - 4) << "\" stroke=\"#555\" stroke-width=\"2\"" << tip_style << "/>\n"
+      << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">path (end effector)</text>\n";
+  if (!movers_ends.empty()) {
+    ly += 20.0;
+    s << "<rect x=\"" << px(legend_x) << "\" y=\"" << px(ly - 10) << "\" width=\"28\" height=\"12\" fill=\"#616161\" "
+      << "fill-opacity=\"0.06\" stroke=\"#616161\" stroke-dasharray=\"3 3\"/>\n"
+      << "<text x=\"" << px(legend_x + 36) << "\" y=\"" << px(ly) << "\">moving obstacle, both ends</text>\n";
+  }
   s << "</g>\n</g>\n</svg>\n";
   writeFile(s.str(), path);
 }
@@ -602,7 +791,7 @@ void writeSuccessGraph(const std::vector<SuccessCurve>& curves, const SuccessGra
 }
 
 std::vector<std::string> writeRenderFrames(const engine::Problem& problem, const engine::Result& result,
-                                           const std::string& dir, int frames) {
+                                           const std::string& dir, int frames, ViewFrom from) {
   if (frames < 1) throw std::invalid_argument("--frames: must be >= 1");
   std::filesystem::create_directories(dir);
   const auto& path = result.path;
@@ -613,12 +802,14 @@ std::vector<std::string> writeRenderFrames(const engine::Problem& problem, const
   for (int k = 0; k < frames; ++k) {
     const double s = frames == 1 ? 0.0 : total * k / (frames - 1);
     const std::vector<double>& q = states[static_cast<std::size_t>(k)];
-    char name[32], caption[64];
+    char name[32], caption[96];
     std::snprintf(name, sizeof name, "frame_%03d.svg", k);
-    std::snprintf(caption, sizeof caption, "frame %d of %d, %.0f%% of the path", k + 1, frames,
-                  total > 0 ? 100.0 * s / total : 0.0);
+    const int used = std::snprintf(caption, sizeof caption, "frame %d of %d, %.0f%% of the path", k + 1, frames,
+                                   total > 0 ? 100.0 * s / total : 0.0);
+    if (const double t = stateTime(problem, q.data()); std::isfinite(t) && used > 0)
+      std::snprintf(caption + used, sizeof caption - static_cast<std::size_t>(used), ", t = %.2f s", t);
     const std::string file = (std::filesystem::path(dir) / name).string();
-    writeSceneSvg(problem, result, file, &q, caption);
+    writeSceneSvg(problem, result, file, &q, caption, from);
     files.push_back(file);
   }
   return files;

@@ -183,6 +183,69 @@ TEST_F(BenchTest, SceneSvgDrawsOnePathPerRobot) {
   EXPECT_EQ(count(readFile(path), "<polyline"), 0u);
 }
 
+// Numbers of the picture's tick labels (every text element that is a plain number).
+std::vector<double> tickLabels(const std::string& svg) {
+  std::vector<double> out;
+  static const std::regex number(">(-?[0-9]+(\\.[0-9]+)?)</text>");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), number); it != std::sregex_iterator(); ++it)
+    out.push_back(std::stod((*it)[1].str()));
+  return out;
+}
+
+// Fixed arms holding their TCPs on a wall: drawn by forward kinematics, seen face on from their
+// side, their end effectors' paths traced, and the picture spans what they reach, not their
+// joint bounds (which the first two state coordinates of a fixed arm are).
+TEST_F(BenchTest, SceneSvgShowsFixedArmsOnAWallFaceOnWithTheirEndEffectorPaths) {
+  const engine::Problem problem = scenarios::loadFile(scenarios::resolve("fixed-on-wall"));
+  engine::Result result;
+  result.status = engine::Status::Exact;
+  result.path = {problem.start, problem.goal};
+  const fs::path path = dir_ / "wall.svg";
+  cli::writeSceneSvg(problem, result, path.string());
+  std::string text = readFile(path);
+  ASSERT_TRUE(looksLikeSvg(text));
+  EXPECT_NE(text.find("seen from -x"), std::string::npos);  // the bases stand at x = 0, the wall at x = 0.5
+  EXPECT_NE(text.find(">z (m)<"), std::string::npos);
+  EXPECT_EQ(count(text, "<polyline"), problem.robots.size());  // one end-effector path each, no base path
+  EXPECT_NE(text.find("path (end effector)"), std::string::npos);
+  EXPECT_EQ(text.find("path (base)"), std::string::npos);
+  const std::vector<double> ticks = tickLabels(text);
+  ASSERT_FALSE(ticks.empty());
+  for (double t : ticks) EXPECT_LE(std::abs(t), 2.0) << "a tick at " << t << " m: the arms reach about 1.3 m";
+
+  cli::writeSceneSvg(problem, result, path.string(), nullptr, "", cli::ViewFrom::PlusZ);
+  text = readFile(path);
+  EXPECT_NE(text.find("seen from +z"), std::string::npos);
+  EXPECT_NE(text.find(">y (m)<"), std::string::npos);
+  EXPECT_THROW(cli::parseViewFrom("up"), std::invalid_argument);
+  EXPECT_EQ(cli::parseViewFrom("-y"), cli::ViewFrom::MinusY);
+  EXPECT_EQ(cli::parseViewFrom("x"), cli::ViewFrom::PlusX);
+}
+
+// Moving obstacles are drawn where they are at each frame's time, and the caption says the time.
+TEST_F(BenchTest, RenderFramesDrawMovingObstaclesAtTheFramesTime) {
+  const engine::Problem problem = scenarios::loadFile(scenarios::resolve("path-velocity-decomposition"));
+  ASSERT_TRUE(problem.world && !problem.world->moving().empty());
+  const int time_axis = problem.space.timeAxis(0);
+  ASSERT_GE(time_axis, 0);
+  engine::Result result;
+  result.status = engine::Status::Exact;
+  std::vector<double> later = problem.start;
+  later[static_cast<std::size_t>(time_axis)] = problem.space.upperBound(time_axis);  // waiting to the end
+  result.path = {problem.start, later};
+  const auto files = cli::writeRenderFrames(problem, result, (dir_ / "frames").string(), 2);
+  ASSERT_EQ(files.size(), 2u);
+  auto movingGroup = [](const std::string& svg) {
+    const auto begin = svg.find("<g id=\"moving\">");
+    return begin == std::string::npos ? std::string() : svg.substr(begin, svg.find("</g>", begin) - begin);
+  };
+  const std::string first = readFile(files[0]), last = readFile(files[1]);
+  EXPECT_NE(first.find(", t = 0.00 s"), std::string::npos);
+  EXPECT_EQ(last.find(", t = 0.00 s"), std::string::npos);
+  ASSERT_FALSE(movingGroup(first).empty());
+  EXPECT_NE(movingGroup(first), movingGroup(last)) << "the obstacles moved between t = 0 and the end";
+}
+
 TEST_F(BenchTest, SceneSvgNamesTheFileItCannotWrite) {
   const engine::Problem problem = scenarios::loadFile(scenarios::resolve("disks-in-crossing"));
   const std::string path = (dir_ / "missing" / "scene.svg").string();

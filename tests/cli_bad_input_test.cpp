@@ -413,6 +413,26 @@ TEST_F(BadInput, RenderWritesOneSvgPerFrameAndTheScene) {
   }
   EXPECT_FALSE(fs::exists(out / "frame_005.svg"));
   EXPECT_TRUE(fs::exists(out / "scene.svg"));
+  expectBadInput("render " + scenario + " " + result + " --from up --out " + out.string(), "--from", "'up'");
+}
+
+TEST_F(BadInput, RenderKeepsTheResultsStatus) {
+  const std::string scenario = write(kValid);
+  const std::string result = writeAux("render-approximate.json", "");
+  CliRun run = runCli("solve " + scenario + " --time-limit 20 --seed 1 --quiet --output " + result);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(result);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("\"exact\"");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 7, "\"approximate\"");
+  writeAux("render-approximate.json", text);
+  const fs::path out = fs::path(result).parent_path() / "render-approximate";
+  run = runCli("render " + scenario + " " + result + " --frames 1 --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream scene(out / "scene.svg");
+  const std::string svg((std::istreambuf_iterator<char>(scene)), std::istreambuf_iterator<char>());
+  EXPECT_NE(svg.find("&#8211; approximate</text>"), std::string::npos);
 }
 
 TEST_F(BadInput, RenderOfAResultWithoutPath) {
