@@ -369,7 +369,7 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--paper-defaults", solve.paper_defaults,
                       "The paper's search exactly (no tail remedies, no shortcutting)");
   solve_cmd->add_flag("--no-simplify", solve.no_simplify, "Return the planner's path as it is (no shortcutting)");
-  solve_cmd->add_option("--simplify-time", solve.simplify_time_s, "Wall-clock bound on shortcutting the path, seconds (default: 1500 attempts, no clock)")
+  solve_cmd->add_option("--simplify-time", solve.simplify_time_s, "Wall-clock bound on shortcutting the path, seconds (default: 5 % of the search's collision work, no clock)")
       ->check(numberAtLeast(0, true));
   solve_cmd->add_flag("--no-alternative-paths", solve.no_alternative_paths,
                       "Solved nodes publish only their first path (tail remedy off)");

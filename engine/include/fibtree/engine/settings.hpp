@@ -114,9 +114,10 @@ struct PlannerSettings {
   /// Restart a stalled root after unit x luby(k) iterations of its k-th attempt (0: never; off
   /// by default: no measured gain, and a unit of 2000 slowed multi-disks down).
   std::uint64_t restart_unit_iterations = 0;
-  /// Shorten the returned path (engine/shortcut.hpp) within the time limit: at most 1500 attempts
-  /// (300 in a row without gain end it), and at most `simplify_time_s` if set (a wall-clock bound:
-  /// unset, the result stays a function of the seed).
+  /// Shorten the returned path (engine/shortcut.hpp) within the time limit and 1500 attempts:
+  /// unset, `simplify_time_s` leaves a work budget (5 % of the search's link checks, at least one
+  /// pass over the path; the result stays a function of the seed); set, it is a wall-clock bound
+  /// instead.
   bool simplify = true;
   std::optional<double> simplify_time_s;
   /// Write a JSON-lines trace of the Fibration-RRT search here (empty: none), every interval.
