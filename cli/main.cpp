@@ -82,6 +82,7 @@ struct SolveOptions {
   std::optional<double> block_moves;
   std::optional<std::uint64_t> restart_unit;
   std::optional<std::uint64_t> fallback_after;
+  std::optional<std::uint64_t> fallback_stall;
   // Issue 11, task space.
   bool joint_nearest = false;
   std::string task_rrt_mode = "fair";
@@ -166,6 +167,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (o.block_moves) settings.block_moves = *o.block_moves;
   if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
   if (o.fallback_after) settings.fallback_after_iterations = *o.fallback_after;
+  if (o.fallback_stall) settings.fallback_stall_iterations = *o.fallback_stall;
   settings.tcp_nearest = !o.joint_nearest;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
     return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
@@ -369,6 +371,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--fallback-after", solve.fallback_after,
                         "A parallel root unsolved after N of its iterations shares its work with a prioritized chain "
                         "(default 4000; 0: never)");
+  solve_cmd->add_option("--fallback-stall", solve.fallback_stall,
+                        "... or once the root has gone N iterations without cutting its goal distance by 1 % "
+                        "(default 500; 0: only --fallback-after)");
   solve_cmd->add_flag("--joint-nearest", solve.joint_nearest,
                       "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,

@@ -15,6 +15,7 @@
 #include "prioritized_fallback.hpp"
 #include "restriction.hpp"
 #include "root_restarts.hpp"
+#include "root_stall.hpp"
 #include "search_trace.hpp"
 #include "section_search.hpp"
 #include "task_steering.hpp"
@@ -271,6 +272,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   std::unique_ptr<PrioritizedFallback> fallback_owner;
   std::atomic<PrioritizedFallback*> fallback_ptr{nullptr};
   std::once_flag fallback_built;
+  RootStallWatch root_stall(fallback_applies ? settings.fallback_stall_iterations : 0);
 
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
@@ -300,7 +302,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   }
   const auto t0 = Clock::now();
   auto fallbackFor = [&](const NodePlanner& root) -> PrioritizedFallback* {
-    if (!fallback_applies || root.solved() || root.iterations() < settings.fallback_after_iterations) return nullptr;
+    if (!fallback_applies || root.solved()) return nullptr;
+    if (root.iterations() < settings.fallback_after_iterations && !root_stall.stalled()) return nullptr;
     if (PrioritizedFallback* f = fallback_ptr.load(std::memory_order_acquire)) return f;
     std::call_once(fallback_built, [&] {
       fallback_owner = std::make_unique<PrioritizedFallback>(problem, tree, planners, root_setup, settings, resolved, t0);
@@ -360,7 +363,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     timeAlternatives(id, w.ctx);
     NodePlanner& planner = planner_of(id);
     PrioritizedFallback* fallback = id == 0 ? fallbackFor(planner) : nullptr;
-    if (fallback && fallback->takeQuantum(planner.iterations())) {
+    if (fallback && fallback->takeQuantum()) {
       fallback->quantum(rng, w.ctx, w.scratch, stop);
       if (trace) trace->quantumDone(id);
       return;
@@ -377,6 +380,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       sched.setQuantumIterations(id, sizer.iterations(id));
     }
     noteSolvedBy(id, planner);
+    if (id == 0 && !planner.solved()) root_stall.update(planner);
     if (id == 0) {
       if (const NodePlanner* fresh = restarts.afterQuantum(planner)) {
         started[0].store(false);  // the new root runs its own section search first

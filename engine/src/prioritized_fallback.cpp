@@ -56,8 +56,7 @@ PrioritizedFallback::PrioritizedFallback(const Problem& problem, const Fibration
                                          const std::vector<std::unique_ptr<NodePlanner>>& planners,
                                          const NodeSetup& root_setup, const PlannerSettings& settings,
                                          const ResolvedSettings& resolved, std::chrono::steady_clock::time_point t0)
-    : settings_(settings), after_iterations_(settings.fallback_after_iterations),
-      section_search_(resolved.section_search), t0_(t0) {
+    : settings_(settings), section_search_(resolved.section_search), t0_(t0) {
   const std::vector<int>& kids = tree.node(0).children;
   const int k = static_cast<int>(kids.size());
   // Chain node j holds children 0..k-1-j; its root the root's own robots (the same state layout).
@@ -139,8 +138,7 @@ NodePlanner& PrioritizedFallback::planner(int j) const {
   return j == static_cast<int>(owned_.size()) ? const_cast<NodePlanner&>(*shared_leaf_) : *owned_[static_cast<std::size_t>(j)];
 }
 
-bool PrioritizedFallback::takeQuantum(std::uint64_t root_iterations) {
-  if (after_iterations_ == 0 || root_iterations < after_iterations_) return false;
+bool PrioritizedFallback::takeQuantum() {
   return offers_.fetch_add(1, std::memory_order_relaxed) % 2 == 1;
 }
 

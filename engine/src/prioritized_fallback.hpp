@@ -43,9 +43,10 @@ class PrioritizedFallback {
                       const PlannerSettings& settings, const ResolvedSettings& resolved,
                       std::chrono::steady_clock::time_point t0);
 
-  /// True when the root's quantum should go to the chain (the root ran `root_iterations` so far).
-  /// Every other call once the root has spent the threshold: the root keeps half its share.
-  bool takeQuantum(std::uint64_t root_iterations);
+  /// True when the root's quantum should go to the chain, once the caller found the root stalled
+  /// (its iteration threshold spent, or no gain for a while): every other call, so the root keeps
+  /// half its share.
+  bool takeQuantum();
   /// Runs one quantum on a chain node chosen by importance; trips `stop` with Solved when the
   /// chain's root solves.
   void quantum(spaces::Rng& rng, collision::CollisionContext& ctx, ExtendScratch& scratch, scheduler::StopToken& stop);
@@ -67,7 +68,6 @@ class PrioritizedFallback {
   std::unique_ptr<scheduler::Scheduler> sched_;
   std::unique_ptr<scheduler::QuantumSizer> sizer_;
   const PlannerSettings& settings_;
-  std::uint64_t after_iterations_;
   bool section_search_;
   std::atomic<std::uint64_t> offers_{0};
   std::unique_ptr<std::atomic<std::uint64_t>[]> quanta_;

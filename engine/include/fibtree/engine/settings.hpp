@@ -146,6 +146,12 @@ struct PlannerSettings {
   /// propagated state dropped; arms zipped by index; the non-improving count never reset).
   enum class TaskRrtMode { Fair, Authors };
   TaskRrtMode task_rrt_mode = TaskRrtMode::Fair;
+
+  // Stalled-root trigger of the prioritized fallback chain (issue 13; docs/DESIGN.md "Search
+  // tails"): the chain also starts once the root has run this many iterations without bringing
+  // its best goal distance down by 1 %, before `fallback_after_iterations` (where iterations cost
+  // milliseconds that count came late or never). 0: only the iteration count starts the chain.
+  std::uint64_t fallback_stall_iterations = 500;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
