@@ -42,7 +42,7 @@ test-slurm: build
 # the task-space unit tests; the two vertex-budget tail tests, tens of seconds of 32- and 24-DoF
 # search in Release); the concurrency tests under TSan.
 SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode
-CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning
+CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning|FallbackStall.TwoFreeRunning
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel
 # code), and they hold the problem fibtree handed it; its FMT leaks a motion and its states

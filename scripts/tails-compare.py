@@ -7,8 +7,10 @@ Each configuration is LABEL=BINARY[:extra flags]; e.g.
       --config paper=/tmp/main/fibtree:--paper-defaults reeds-shepp-decomposition
 For every scenario and seed the configurations run one after another (so machine load hits them
 alike). Prints per scenario and configuration: solved/runs, median, p90 and max wall time of the
-solve (time_s of the result, shortcutting included; unsolved runs count as the limit), and
-optionally writes every run as JSON lines (--out).
+solve, and
+optionally writes every run as JSON lines (--out). Times are of the search (time_s less the
+shortcutting's simplify_time_s, which on Reeds-Shepp cars can fill the rest of the limit) unless
+--total; unsolved runs count as the limit.
 """
 import argparse
 import json
@@ -44,6 +46,8 @@ def main():
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--out", help="append every run as a JSON line here")
+    ap.add_argument("--total", action="store_true", help="time_s as reported (shortcutting included)")
+    ap.add_argument("--summarize", help="only print the table of this JSON-lines file (from --out)")
     args = ap.parse_args()
     configs = []
     for c in args.config:
@@ -52,8 +56,12 @@ def main():
         configs.append((label, binary, flags.split() if flags else []))
     runs = {}
     out = open(args.out, "a") if args.out else None
+    if args.summarize:
+        for line in open(args.summarize):
+            row = json.loads(line)
+            runs.setdefault((row["scenario"], row["config"]), []).append(row)
     with tempfile.TemporaryDirectory() as tmp:
-        for scenario in args.scenarios:
+        for scenario in ([] if args.summarize else args.scenarios):
             for seed in seeds_of(args.seeds):
                 for label, binary, flags in configs:
                     path = os.path.join(tmp, "r.json")
@@ -81,7 +89,8 @@ def main():
     for scenario in args.scenarios:
         for label, _, _ in configs:
             rows = runs.get((scenario, label), [])
-            times = [r["time_s"] if r["solved"] else args.time_limit for r in rows]
+            times = [(r["time_s"] if args.total else r["time_s"] - r["simplify_time_s"]) if r["solved"] else args.time_limit
+                     for r in rows]
             solved = sum(r["solved"] for r in rows)
             print(f"{scenario:38} {label:10} {solved:>3}/{len(rows):<3} {quantile(times, 0.5):8.2f} "
                   f"{quantile(times, 0.9):8.2f} {max(times) if times else float('nan'):8.2f}")

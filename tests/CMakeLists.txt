@@ -50,6 +50,7 @@ target_compile_definitions(taskspace_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FIL
 add_dependencies(taskspace_test fibtree)
 # Issue 13: the paper's mode, the tail remedies, the search trace, path shortcutting.
 fibtree_test(tails_test tails_test.cpp)
+fibtree_test(fallback_stall_test fallback_stall_test.cpp)
 target_include_directories(tails_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(tails_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
 add_dependencies(tails_test fibtree)

@@ -363,7 +363,15 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     timeAlternatives(id, w.ctx);
     NodePlanner& planner = planner_of(id);
     PrioritizedFallback* fallback = id == 0 ? fallbackFor(planner) : nullptr;
-    if (fallback && fallback->takeQuantum()) {
+    const bool solved_child = id != 0 && settings.fallback_shares_children && tree.node(id).parent == 0 && planner.solved();
+    if (solved_child) fallback = fallback_ptr.load(std::memory_order_acquire);
+    // A stalled root builds the chain and its solved children share their quanta with it; the
+    // root's own quanta only after fallback_after_iterations (a root that stalls for a while may
+    // still solve by itself: multi-disks did, 2-4x later when the chain took half its quanta).
+    const bool share = fallback && (solved_child ? fallback->takeChildQuantum()
+                                                 : planner.iterations() >= settings.fallback_after_iterations &&
+                                                       fallback->takeQuantum());
+    if (share) {
       fallback->quantum(rng, w.ctx, w.scratch, stop);
       if (trace) trace->quantumDone(id);
       return;

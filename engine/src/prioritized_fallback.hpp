@@ -47,6 +47,8 @@ class PrioritizedFallback {
   /// (its iteration threshold spent, or no gain for a while): every other call, so the root keeps
   /// half its share.
   bool takeQuantum();
+  /// The same for a quantum of one of the root's solved children (a count of their own).
+  bool takeChildQuantum() { return child_offers_.fetch_add(1, std::memory_order_relaxed) % 2 == 1; }
   /// Runs one quantum on a chain node chosen by importance; trips `stop` with Solved when the
   /// chain's root solves.
   void quantum(spaces::Rng& rng, collision::CollisionContext& ctx, ExtendScratch& scratch, scheduler::StopToken& stop);
@@ -70,6 +72,7 @@ class PrioritizedFallback {
   const PlannerSettings& settings_;
   bool section_search_;
   std::atomic<std::uint64_t> offers_{0};
+  std::atomic<std::uint64_t> child_offers_{0};
   std::unique_ptr<std::atomic<std::uint64_t>[]> quanta_;
   std::unique_ptr<std::atomic<bool>[]> started_;
   std::unique_ptr<std::atomic<double>[]> solved_at_;

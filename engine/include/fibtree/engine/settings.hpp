@@ -152,6 +152,9 @@ struct PlannerSettings {
   // its best goal distance down by 1 %, before `fallback_after_iterations` (where iterations cost
   // milliseconds that count came late or never). 0: only the iteration count starts the chain.
   std::uint64_t fallback_stall_iterations = 500;
+  /// Once the chain runs, solved children of the root also hand every other quantum to it (they
+  /// keep growing with the other half, which restriction sampling's completeness needs).
+  bool fallback_shares_children = true;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.

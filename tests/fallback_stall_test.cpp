@@ -1,0 +1,85 @@
+// Issue 13: the prioritized fallback chain starts when the root stalls (no gain on its goal),
+// not only after a fixed count of root iterations that slow scenarios reach late or never.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/planner.hpp"
+#include "fibtree/scenarios/loader.hpp"
+#include "test_seed.hpp"
+
+namespace {
+
+using namespace fibtree;
+
+engine::Problem scenario(const std::string& name) {
+  return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
+}
+
+engine::PlannerSettings oneThread(std::uint64_t seed) {
+  engine::PlannerSettings s;
+  s.planner = engine::PlannerKind::FibrationRrt;
+  s.threads = 1;
+  s.seed = seed;
+  s.time_limit_s = 600;  // budgets decide, not the clock
+  s.simplify = false;
+  return s;
+}
+
+// The cube swap (docs/DESIGN.md, "Search tails"): the root's goal distance stops falling soon after
+// its section search fails. With the iteration trigger out of reach (as it is where an iteration
+// costs milliseconds), a root alone ends at the vertex budget; the stall trigger builds the chain,
+// the root's solved children hand it half their quanta, and it solves within the same budget.
+TEST(FallbackStall, AStalledRootStartsTheChainWithinABudgetThePapersModeAndTheIterationCountCannot) {
+  const engine::Problem problem = scenario("cube-robots-decomposition");
+  engine::PlannerSettings s = oneThread(3);
+  s.max_vertices = 3000;  // per tree
+  s.fallback_after_iterations = 1'000'000'000;
+  s.fallback_stall_iterations = 0;
+  const engine::Result without = engine::solve(problem, s);
+  EXPECT_EQ(without.status, engine::Status::VertexLimit) << engine::toString(without.status);
+  EXPECT_TRUE(without.fallback_nodes.empty());
+  s.fallback_stall_iterations = engine::PlannerSettings{}.fallback_stall_iterations;
+  const engine::Result stalled = engine::solve(problem, s);
+  ASSERT_FALSE(stalled.fallback_nodes.empty()) << "the chain never started";
+  ASSERT_TRUE(stalled.solved()) << engine::toString(stalled.status);
+  EXPECT_TRUE(stalled.solved_by_fallback);
+  EXPECT_TRUE(engine::checkPath(problem, stalled.path).valid);
+}
+
+// A root that keeps gaining never counts as stalled: with a patience larger than the root's whole
+// search, the run is the run without the trigger, bit for bit at one thread.
+TEST(FallbackStall, ARootThatSolvesBeforeItsPatienceRunsAsWithoutTheTrigger) {
+  const engine::Problem problem = scenario("multi-disks-decomposition");
+  engine::PlannerSettings s = oneThread(1);
+  s.fallback_stall_iterations = 0;
+  const engine::Result off = engine::solve(problem, s);
+  ASSERT_TRUE(off.solved());
+  s.fallback_stall_iterations = off.nodes[0].iterations + 1;
+  const engine::Result patient = engine::solve(problem, s);
+  ASSERT_TRUE(patient.solved());
+  EXPECT_EQ(patient.iterations, off.iterations);
+  EXPECT_EQ(patient.vertices, off.vertices);
+  EXPECT_EQ(patient.path, off.path);
+  EXPECT_TRUE(patient.fallback_nodes.empty());
+}
+
+// Free-running workers: the root's children hand quanta to the chain while other workers grow
+// them (run under ThreadSanitizer by make test-tsan). Whatever solves, the path is valid.
+TEST(FallbackStall, TwoFreeRunningThreadsShareTheChildrensQuantaWithTheChain) {
+  const engine::Problem problem = scenario("cube-robots-decomposition");
+  engine::PlannerSettings s = oneThread(fibtree::testing::testSeed(11));
+  s.threads = 2;
+  s.time_limit_s = 3;
+  s.fallback_stall_iterations = 1;  // the chain starts after the root's first quanta
+  const engine::Result r = engine::solve(problem, s);
+  ASSERT_FALSE(r.fallback_nodes.empty()) << engine::toString(r.status);
+  if (r.solved()) {
+    EXPECT_TRUE(engine::checkPath(problem, r.path).valid);
+  } else {
+    EXPECT_TRUE(r.status == engine::Status::Approximate || r.status == engine::Status::Timeout) << engine::toString(r.status);
+  }
+}
+
+}  // namespace
