@@ -36,6 +36,10 @@ TEST(FallbackStall, AStalledRootStartsTheChainWithinABudgetThePapersModeAndTheIt
   engine::PlannerSettings s = oneThread(3);
   s.max_vertices = 3000;  // per tree
   s.fallback_after_iterations = 1'000'000'000;
+  s.paper_defaults = true;
+  const engine::Result paper = engine::solve(problem, s);
+  EXPECT_EQ(paper.status, engine::Status::VertexLimit) << "the paper's mode: " << engine::toString(paper.status);
+  s.paper_defaults = false;
   s.fallback_stall_iterations = 0;
   const engine::Result without = engine::solve(problem, s);
   EXPECT_EQ(without.status, engine::Status::VertexLimit) << engine::toString(without.status);
