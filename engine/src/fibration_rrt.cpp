@@ -272,9 +272,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   std::unique_ptr<PrioritizedFallback> fallback_owner;
   std::atomic<PrioritizedFallback*> fallback_ptr{nullptr};
   std::once_flag fallback_built;
-  // Any root with children: a stall also asks the children for alternative paths.
-  RootStallWatch root_stall(!settings.paper_defaults && n > 1 ? settings.fallback_stall_iterations : 0);
-  std::atomic<int> stalls_answered{0};
+  RootStallWatch root_stall(fallback_applies ? settings.fallback_stall_iterations : 0);
 
   std::vector<scheduler::WorkItem> items;
   for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
@@ -390,12 +388,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       sched.setQuantumIterations(id, sizer.iterations(id));
     }
     noteSolvedBy(id, planner);
-    if (id == 0 && !planner.solved()) {
-      root_stall.update(planner);
-      int answered = stalls_answered.load(std::memory_order_relaxed);
-      if (answered < root_stall.stalls() && stalls_answered.compare_exchange_strong(answered, answered + 1))
-        for (int c : tree.node(0).children) planners[c]->requestAlternative();
-    }
+    if (id == 0 && !planner.solved()) root_stall.update(planner);
     if (id == 0) {
       if (const NodePlanner* fresh = restarts.afterQuantum(planner)) {
         started[0].store(false);  // the new root runs its own section search first

@@ -236,9 +236,6 @@ class NodePlanner {
   /// Published solution paths: the first, then alternatives (publish_alternatives). Path i of
   /// [0, publishedPaths()) is immutable and lives as long as the planner.
   std::size_t publishedPaths() const { return path_count_.load(std::memory_order_acquire); }
-  /// The next goal vertex this node adds is published as an alternative, whatever the tree's
-  /// growth (publish_alternatives only): a node above that stalls on the paths so far asks for it.
-  void requestAlternative() { next_alternative_at_.store(0, std::memory_order_relaxed); }
   const PathSnapshot* publishedPath(std::size_t i) const { return paths_[i].load(std::memory_order_acquire); }
   /// States from the start to the goal vertex (or to the vertex nearest the goal when unsolved).
   std::vector<std::vector<double>> path() const;

@@ -7,12 +7,8 @@
 // The watch reads only the root's own counters and vertices, so at one thread the moment it
 // fires is a function of the seed.
 //
-// After each stall the watch starts over with twice the patience, and stalls() counts them: the
-// root's children are asked for an alternative path at each (a stalled root may be held to a
-// child path it cannot follow), so those requests thin out geometrically.
-//
 // Threading: update() from any worker after a root quantum (one updates at a time, the others
-// skip); stalled() and stalls() lock-free from any worker.
+// skip); stalled() lock-free from any worker.
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -29,7 +25,7 @@ class RootStallWatch {
 
   /// Scans the root's vertices added since the last call (goal distances of new vertices only).
   void update(const NodePlanner& root) {
-    if (patience_ == 0) return;
+    if (patience_ == 0 || stalled_.load(std::memory_order_relaxed)) return;
     std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
     if (!lock.owns_lock()) return;
     const std::size_t n = root.vertices();
@@ -40,15 +36,10 @@ class RootStallWatch {
         gained_at_ = root.iterations();
       }
     }
-    if (root.iterations() >= gained_at_ + patience_) {
-      gained_at_ = root.iterations();
-      patience_ *= 2;
-      stalls_.fetch_add(1, std::memory_order_relaxed);
-    }
+    if (root.iterations() >= gained_at_ + patience_) stalled_.store(true, std::memory_order_relaxed);
   }
 
-  bool stalled() const { return stalls() > 0; }
-  int stalls() const { return stalls_.load(std::memory_order_relaxed); }
+  bool stalled() const { return stalled_.load(std::memory_order_relaxed); }
   double bestGoalDistance() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return best_;
@@ -61,7 +52,7 @@ class RootStallWatch {
   std::size_t scanned_ = 0;
   double best_ = std::numeric_limits<double>::infinity();
   std::uint64_t gained_at_ = 0;
-  std::atomic<int> stalls_{0};
+  std::atomic<bool> stalled_{false};
 };
 
 }  // namespace fibtree::engine::detail
