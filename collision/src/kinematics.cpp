@@ -38,10 +38,18 @@ Eigen::Vector3d FrameKinematics::position(const double* q) const {
 }
 
 Eigen::Vector3d FrameKinematics::jacobian(const double* q, Eigen::Matrix<double, 3, Eigen::Dynamic>& jac) const {
+  return jacobians(q, jac, nullptr, nullptr);
+}
+
+Eigen::Vector3d FrameKinematics::jacobians(const double* q, Eigen::Matrix<double, 3, Eigen::Dynamic>& jac,
+                                           Eigen::Matrix<double, 3, Eigen::Dynamic>* angular,
+                                           Eigen::Matrix3d* rotation) const {
   std::array<Eigen::Isometry3d, RobotModel::kMaxJoints + 1> frames;
   model_->framePoses(q, frames.data());
   const Eigen::Vector3d p = frames[static_cast<std::size_t>(frame_)].translation();
+  if (rotation) *rotation = frames[static_cast<std::size_t>(frame_)].linear();
   jac.setZero(3, coordinates());
+  if (angular) angular->setZero(3, coordinates());
   const Eigen::Vector3d base = frames[0].translation();
   const Eigen::Vector3d yaw_column = Eigen::Vector3d::UnitZ().cross(p - base);
   switch (model_->base()) {
@@ -49,12 +57,18 @@ Eigen::Vector3d FrameKinematics::jacobian(const double* q, Eigen::Matrix<double,
     case BaseJoint::PlanarYaw:
       jac(0, 0) = 1.0;
       jac(1, 1) = 1.0;
-      if (model_->base() == BaseJoint::PlanarYaw) jac.col(2) = yaw_column;
+      if (model_->base() == BaseJoint::PlanarYaw) {
+        jac.col(2) = yaw_column;
+        if (angular) angular->col(2) = Eigen::Vector3d::UnitZ();
+      }
       break;
     case BaseJoint::Spatial:
     case BaseJoint::SpatialYaw:
       jac.leftCols<3>().setIdentity();
-      if (model_->base() == BaseJoint::SpatialYaw) jac.col(3) = yaw_column;
+      if (model_->base() == BaseJoint::SpatialYaw) {
+        jac.col(3) = yaw_column;
+        if (angular) angular->col(3) = Eigen::Vector3d::UnitZ();
+      }
       break;
     default: break;
   }
@@ -63,10 +77,12 @@ Eigen::Vector3d FrameKinematics::jacobian(const double* q, Eigen::Matrix<double,
     if (!joint.driven) continue;
     const Eigen::Isometry3d& child = frames[static_cast<std::size_t>(j) + 1];
     const Eigen::Vector3d axis = child.linear() * joint.axis;
-    if (joint.type == Joint::Type::Prismatic)
+    if (joint.type == Joint::Type::Prismatic) {
       jac.col(joint.coordinate) = axis;
-    else
+    } else {
       jac.col(joint.coordinate) = axis.cross(p - child.translation());
+      if (angular) angular->col(joint.coordinate) = axis;
+    }
   }
   return p;
 }

@@ -13,6 +13,9 @@ struct PartialSectionSettings {
   int propagation_attempts = 5;        ///< lifts tried per open state and waypoint
   double restriction_accuracy = 0.1;   ///< a propagated state must project this close to its waypoint
   int max_expansions_per_waypoint = 20;  ///< bounds the depth-first search (pops per waypoint)
+  bool steer_tool_axis = true;         ///< propagate with the tool axis steered (task_steering.hpp)
+  int lift_tries = 10;                 ///< lifts drawn per attempt until one is collision-free
+  double waypoint_spacing = 0.05;      ///< the child's path is followed in steps of at most this (child metric)
 };
 
 struct PartialSectionSearch {

@@ -1,6 +1,7 @@
 #include "task_steering.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,6 +24,13 @@ double difference(double to, double from, bool wraps) {
   return d;
 }
 
+// True when a joint of q lies past its limit (angles of SO(2) coordinates wrap and have none).
+bool crossesLimit(const spaces::Space& space, const std::vector<bool>& wraps, const Eigen::VectorXd& q) {
+  for (int i = 0; i < static_cast<int>(q.size()); ++i)
+    if (!wraps[static_cast<std::size_t>(i)] && (q[i] < space.lowerBound(i) || q[i] > space.upperBound(i))) return true;
+  return false;
+}
+
 }  // namespace
 
 TaskSteering::TaskSteering(std::shared_ptr<const TaskSpaceMap> map, spaces::Space tcp_boxes,
@@ -38,22 +46,61 @@ std::vector<std::vector<double>> TaskSteering::controller(std::size_t arm, const
   if (!space.satisfiesBounds(q_a) || !space.satisfiesBounds(q_b)) return iterates;
   const Eigen::Vector3d x_b = kin.position(q_b);
   Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q_a, n);
-  Eigen::Matrix<double, 3, Eigen::Dynamic> jac(3, n);
-  Eigen::Vector3d x = kin.jacobian(q.data(), jac);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jac(3, n), angular(3, n);
+  Eigen::Matrix3d rotation;
+  Eigen::Vector3d x = kin.jacobians(q.data(), jac, &angular, &rotation);
   double error = (x_b - x).norm();
   if (error <= settings_.tolerance) return iterates;
   const Eigen::Vector3d x_a = x, line = (x_b - x_a) / error;
+  // steer_tool_axis: the tool axis turns from q_a's to q_b's in step with the TCP's progress.
+  const Eigen::Vector3d axis_a = rotation.col(2);
+  Eigen::Vector3d axis_b = axis_a;
+  if (settings_.steer_tool_axis) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> unused(3, n);
+    Eigen::Matrix3d rotation_b;
+    kin.jacobians(q_b, unused, nullptr, &rotation_b);
+    axis_b = rotation_b.col(2);
+  }
+  const double turn = std::acos(std::clamp(axis_a.dot(axis_b), -1.0, 1.0));
+  const Eigen::Vector3d turn_about =
+      turn > 1e-9 && turn < 3.14159 ? Eigen::Vector3d(axis_a.cross(axis_b).normalized()) : Eigen::Vector3d::Zero();
+  auto axisAt = [&](double progress) -> Eigen::Vector3d {
+    if (turn_about.isZero()) return axis_a;
+    return Eigen::AngleAxisd(std::clamp(progress, 0.0, 1.0) * turn, turn_about) * axis_a;
+  };
   const double length = error;
   // The TCP's displacement from its nearest point on the segment x_a - x_b.
   auto offSegment = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
     return p - (x_a + std::clamp((p - x_a).dot(line), 0.0, length) * line);
   };
   const Eigen::Matrix3d damping = settings_.damping * settings_.damping * Eigen::Matrix3d::Identity();
-  Eigen::VectorXd f(n), pull(n), next(n);
+  const Eigen::Matrix3d axis_damping = settings_.axis_damping * settings_.axis_damping * Eigen::Matrix3d::Identity();
+  Eigen::VectorXd f(n), pull(n), next(n), free(n);
+  // One controller step with the joints where `free` is 0 held: dq = J+ e + N (f_lim + (q_b - q)),
+  // J+ = J^T (J J^T + lambda^2 I)^-1, N = I - J+ J. With steer_tool_axis, the tool axis's tilt
+  // (towards its wanted direction) is a second task in N, and the pull lives in the null space of both.
+  auto solveStep = [&](const Eigen::VectorXd& secondary) -> Eigen::VectorXd {
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> j = jac * free.asDiagonal();
+    const Eigen::Matrix<double, Eigen::Dynamic, 3> pinv = j.transpose() * (j * j.transpose() + damping).inverse();
+    const Eigen::VectorXd pulled = free.asDiagonal() * secondary;
+    Eigen::VectorXd dq = pinv * (x_b - x);
+    if (!settings_.steer_tool_axis) return dq + pulled - pinv * (j * pulled);
+    // Tilt rate of the tool axis z: the angular velocity's part normal to z.
+    const Eigen::Vector3d z = rotation.col(2);
+    const Eigen::Matrix3d normal = Eigen::Matrix3d::Identity() - z * z.transpose();
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> a = normal * angular * free.asDiagonal();
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> a_null = a - (a * pinv) * j;  // a N
+    const Eigen::Matrix<double, Eigen::Dynamic, 3> a_pinv =
+        a_null.transpose() * (a_null * a_null.transpose() + axis_damping).inverse();
+    // The axis wanted once this step's share of the TCP error is done.
+    const Eigen::Vector3d wanted = axisAt(1.0 - (1.0 - settings_.step) * (x_b - x).norm() / length);
+    dq += a_pinv * (z.cross(wanted) / settings_.step - a * dq);
+    Eigen::VectorXd rest = pulled - pinv * (j * pulled);  // N pulled
+    rest -= a_pinv * (a_null * rest);                     // and out of the axis task
+    return dq + rest;
+  };
   int non_improving = 0;
   for (int step = 0; step < settings_.max_steps; ++step) {
-    // dq = J+ e + N (f_lim + (q_b - q)), with J+ = J^T (J J^T + lambda^2 I)^-1 and N = I - J+ J.
-    const Eigen::Matrix<double, Eigen::Dynamic, 3> pinv = jac.transpose() * (jac * jac.transpose() + damping).inverse();
     for (int i = 0; i < n; ++i) {
       const double lo = space.lowerBound(i), hi = space.upperBound(i);
       f[i] = 0.0;
@@ -64,15 +111,27 @@ std::vector<std::vector<double>> TaskSteering::controller(std::size_t arm, const
       pull[i] = difference(q_b[i], q[i], wraps[static_cast<std::size_t>(i)]);
     }
     const Eigen::VectorXd secondary = f + pull;
-    const Eigen::VectorXd dq = pinv * (x_b - x) + (secondary - pinv * (jac * secondary));
+    free.setOnes();
+    Eigen::VectorXd dq = solveStep(secondary);
     if (!dq.allFinite()) break;
     next = q + settings_.step * dq;
-    bool crossed = false;  // a joint past its limit ends the edge (as the authors' FK failure does)
-    for (int i = 0; i < n && !crossed; ++i)
-      crossed = !wraps[static_cast<std::size_t>(i)] && (next[i] < space.lowerBound(i) || next[i] > space.upperBound(i));
-    if (crossed) break;
+    bool crossed = crossesLimit(space, wraps, next);
+    // Saturation: a joint the step would carry past its limit is held where it is and the step
+    // is solved again by the others (the authors' controller ends the edge there, which on the
+    // maze's near-limit IK solutions ended most edges within a few steps).
+    for (int pass = 0; pass < n && crossed && settings_.saturate_limits; ++pass) {
+      for (int i = 0; i < n; ++i)
+        if (!wraps[static_cast<std::size_t>(i)] && (next[i] < space.lowerBound(i) || next[i] > space.upperBound(i)))
+          free[i] = 0.0;
+      if (free.sum() < 1.0) break;
+      dq = solveStep(secondary);
+      if (!dq.allFinite()) break;
+      next = q + settings_.step * dq;
+      crossed = crossesLimit(space, wraps, next);
+    }
+    if (crossed) break;  // a joint past its limit ends the edge (as the authors' FK failure does)
     space.enforceBounds(next.data());  // wraps the angles
-    Eigen::Vector3d x_next = kin.jacobian(next.data(), jac);
+    Eigen::Vector3d x_next = kin.jacobians(next.data(), jac, &angular, &rotation);
     // Corrector: the null-space motion drifts the TCP off its line to second order (centimetres
     // over a long edge, past x_b too); pull it back onto the segment x_a - x_b by Newton steps.
     for (int c = 0; c < settings_.corrector_steps; ++c) {
@@ -87,7 +146,7 @@ std::vector<std::vector<double>> TaskSteering::controller(std::size_t arm, const
       if (!inside || !corrected.allFinite()) break;
       space.enforceBounds(corrected.data());
       next = corrected;
-      x_next = kin.jacobian(next.data(), jac);
+      x_next = kin.jacobians(next.data(), jac, &angular, &rotation);
     }
     // Off the segment by more than the tolerance (a limit or a singular pose): the edge ends.
     if (offSegment(x_next).norm() > settings_.line_tolerance) break;

@@ -29,6 +29,16 @@ struct PropagationSettings {
   /// over the whole edge, never reset; arms zipped by index, not by progress.
   bool cumulative_non_improving = false;
   bool zip_by_index = false;
+  /// A joint a step would carry past its limit is held for that step and the others take the
+  /// step; off (the authors' controller, task-rrt authors mode): the edge ends there.
+  bool saturate_limits = true;
+  /// Turn each arm's tool axis (its TCP frame's z axis) from its direction at the edge's first
+  /// state to the target's, in step with the TCP's progress, as a task below the TCP's and above
+  /// the pull towards the target's joints (whose null-space motion otherwise turns the tool at
+  /// will): the partial section search follows a TCP path through a maze that only a tool held
+  /// nearly square to the wall can enter (docs/DESIGN.md, vertical-maze).
+  bool steer_tool_axis = false;
+  double axis_damping = 0.01;     ///< of the axis task's pseudo-inverse (rank 2 of 3 rows)
 };
 
 /// Propagation on a node whose only child hangs on a task-space edge: each arm's TCP moves on a
@@ -45,6 +55,10 @@ class TaskSteering final : public Steering {
   /// The controller alone: every iterate of one arm from q_a towards q_b (no collision checks).
   std::vector<std::vector<double>> controller(std::size_t arm, const double* q_a, const double* q_b) const;
   const PropagationSettings& settings() const { return settings_; }
+  /// The same steering with other controller settings.
+  std::shared_ptr<const TaskSteering> withSettings(const PropagationSettings& settings) const {
+    return std::make_shared<TaskSteering>(map_, child_space_, motion_, settings);
+  }
 
  private:
   bool tcpInBox(const double* node_state) const;

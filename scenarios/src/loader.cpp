@@ -814,9 +814,32 @@ TaskTargets liftTask(const Reader& problem, const std::string& which, const Prob
   collision::CollisionContext ctx;
   spaces::Rng rng(seed);
   std::vector<double> q(static_cast<std::size_t>(p.space.storageSize()));
-  int ik_failed = 0;
+  int ik_failed = 0, valid = 0;
   std::string last_why;
-  for (int attempt = 0; attempt < attempts; ++attempt) {
+  // Of the first kValidLifts valid lifts, the one farthest from its joint limits (the smallest
+  // distance of a bounded coordinate to its limits, as a share of its range): the first valid
+  // lift was often a twisted arm at its limits that no propagation could move through the
+  // vertical maze (docs/DESIGN.md).
+  constexpr int kValidLifts = 8;
+  double best_margin = -1.0;
+  auto wraps = [&](int axis) {
+    for (const auto& c : p.space.components())
+      if (c.kind == spaces::ComponentKind::SO2 && axis >= c.offset && axis < c.offset + c.size) return true;
+    return false;
+  };
+  auto limitMargin = [&](const std::vector<double>& state) {
+    double m = 1.0;
+    for (const auto& [child, target] : lifts)
+      for (int axis : p.tree.partialMap(child)->parentAxes()) {
+        const int root_axis = p.tree.node(p.tree.node(child).parent).root_axes[static_cast<std::size_t>(axis)];
+        const double lo = p.space.lowerBound(root_axis), hi = p.space.upperBound(root_axis);
+        if (!(hi > lo) || !std::isfinite(hi - lo) || wraps(root_axis)) continue;
+        const double v = state[static_cast<std::size_t>(root_axis)];
+        m = std::min(m, std::min(v - lo, hi - v) / (hi - lo));
+      }
+    return m;
+  };
+  for (int attempt = 0; attempt < attempts && valid < kValidLifts; ++attempt) {
     p.space.sampleUniform(rng, q.data());
     for (int g = 0; g < p.space.groupCount(); ++g)  // checked at the time it is asked for, not a random one
       if (const int axis = p.space.timeAxis(g); axis >= 0) q[static_cast<std::size_t>(axis)] = time;
@@ -837,10 +860,14 @@ TaskTargets liftTask(const Reader& problem, const std::string& which, const Prob
     }
     last_why = checker->explainInvalid(q.data());
     if (last_why.empty()) {
-      out.state = q;
-      return out;
+      ++valid;
+      if (const double margin = limitMargin(q); margin > best_margin) {
+        best_margin = margin;
+        out.state = q;
+      }
     }
   }
+  if (valid > 0) return out;
   if (ik_failed == attempts)
     problem.fail(which, "no lift reaches the TCP targets (inverse kinematics failed in all " + std::to_string(attempts) +
                    " attempts): out of reach");

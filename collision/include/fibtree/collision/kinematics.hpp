@@ -49,6 +49,10 @@ class FrameKinematics {
   /// Position and d position / d q_i for every state coordinate i (columns of `jacobian`, which
   /// is resized to 3 x coordinates()).
   Eigen::Vector3d jacobian(const double* q, Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian) const;
+  /// The same, and (where not null) the frame's world rotation and its angular Jacobian: column
+  /// i is the world axis coordinate i turns the frame about (zero for translations).
+  Eigen::Vector3d jacobians(const double* q, Eigen::Matrix<double, 3, Eigen::Dynamic>& jacobian,
+                            Eigen::Matrix<double, 3, Eigen::Dynamic>* angular, Eigen::Matrix3d* rotation) const;
 
   /// DLS from the state in `q` (in place): true when the frame ends within the tolerance of
   /// `target`. `iterations` (optional) receives the steps taken.
