@@ -592,6 +592,22 @@ TEST(BuiltInTaskScenarios, FixedOnWallSolvesAndChecks) {
   std::printf("fixed-on-wall: %.2f s, %zu states\n", r.time_s, r.path.size());
 }
 
+// Budgeted by vertices, not by the clock (the partial section search solves it with about 3,000).
+TEST(BuiltInTaskScenarios, VerticalMazeSolvesAndChecks) {
+  engine::Problem p = scenarios::loadFile(scenarios::resolve("vertical-maze"), scenarios::LoadOptions{});
+  engine::PlannerSettings s;
+  s.seed = 1;
+  s.threads = 1;
+  s.time_limit_s = 600;
+  s.max_vertices = 20000;
+  const engine::Result r = engine::solve(p, s);
+  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
+  const engine::PathCheck check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
+  expectTcpsInBoxes(p, r.path);
+  std::printf("vertical-maze: %.2f s, %zu vertices, %zu states\n", r.time_s, static_cast<std::size_t>(r.vertices), r.path.size());
+}
+
 TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecks) {
   engine::Problem p;
   const engine::Result r = solveBuiltIn("mobile-manipulators", engine::PlannerKind::FibrationRrt, 3, 60, p);

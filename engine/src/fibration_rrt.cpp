@@ -171,6 +171,13 @@ void addTaskSteering(const FibrationTree& tree, int node, const std::shared_ptr<
   if (tcp_nearest) setup.nearest_key = map;
 }
 
+// A tree with a task-space (partial) edge anywhere.
+bool overTaskSpace(const FibrationTree& tree) {
+  for (int i = 0; i < tree.size(); ++i)
+    if (tree.partialMap(i)) return true;
+  return false;
+}
+
 scheduler::QuantumSizer makeSizer(const FibrationTree& tree, const PlannerSettings& settings) {
   // Wall time only where the result is timing-dependent anyway (see quantum_sizer.hpp).
   const scheduler::QuantumMode mode = !settings.adaptive_quantum ? scheduler::QuantumMode::Fixed
@@ -264,10 +271,13 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   RootRestarts restarts(*planners[0], root_setup, restartable ? settings.restart_unit_iterations : 0);
 
   // The prioritized chain a stalled parallel root hands half its quanta to (not in the paper's
-  // mode; not in deterministic rounds, whose merge knows only the tree's nodes).
+  // mode; not in deterministic rounds, whose merge knows only the tree's nodes; not over
+  // task-space arms, whose chain would join them by straight joint segments that leave the task
+  // space: mobile-manipulators seed 3 returned TCPs 0.4 m out of their boxes).
   // Built by the first worker that needs it (its trees book memory), read by all after that.
   const bool fallback_applies = !settings.paper_defaults && !settings.deterministic &&
-                                settings.fallback_after_iterations > 0 && PrioritizedFallback::applies(tree);
+                                settings.fallback_after_iterations > 0 && PrioritizedFallback::applies(tree) &&
+                                !overTaskSpace(tree);
   std::unique_ptr<PrioritizedFallback> fallback_owner;
   std::atomic<PrioritizedFallback*> fallback_ptr{nullptr};
   std::once_flag fallback_built;
