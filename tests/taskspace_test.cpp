@@ -362,6 +362,66 @@ TEST(PartialEdge, PropagationFollowsTheTcpLine) {
   EXPECT_GT(arrived, edges / 2);  // the others stop where a joint would cross its limit
 }
 
+// Limit saturation holds a joint at its limit instead of ending the edge; a steered tool axis
+// arrives at the target's axis. Edges start at lifts with a joint near its limit (as the first
+// valid start lift of vertical-maze was).
+TEST(PartialEdge, SaturatedControllerPassesJointLimitsAndSteersTheToolAxis) {
+  const WallProblem w = wallProblem(false);
+  const engine::FibrationTree& tree = w.problem.tree;
+  auto map = std::dynamic_pointer_cast<const engine::TaskSpaceMap>(tree.node(1).partial);
+  ASSERT_TRUE(map);
+  auto checker = std::make_shared<collision::ValidityChecker>(tree.node(0).space, std::make_shared<collision::World>(),
+                                                              std::vector<collision::RobotPlacement>{{w.arm.model, 0}}, true);
+  auto motion = std::make_shared<collision::MotionValidator>(checker, 0.001);
+  engine::detail::PropagationSettings authors, steered;
+  authors.saturate_limits = false;
+  steered.steer_tool_axis = true;
+  const engine::detail::TaskSteering saturating(map, tree.node(1).space, motion), stopping(map, tree.node(1).space, motion, authors),
+      axis(map, tree.node(1).space, motion, steered);
+  const std::uint64_t seed = fibtree::testing::testSeed(23);
+  spaces::Rng rng(seed);
+  const spaces::Space& arm = w.arm.space;
+  int edges = 0, arrived_saturating = 0, arrived_stopping = 0, arrived_axis = 0, axis_on_target = 0;
+  std::vector<double> qa(7), qb(7);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jac(3, 7);
+  Eigen::Matrix3d ra, rb, rend;
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::Vector3d xa(0.4, rng.uniform(-0.4, 0.4), rng.uniform(0.6, 1.1));
+    const Eigen::Vector3d xb(0.4, rng.uniform(-0.4, 0.4), rng.uniform(0.6, 1.1));
+    const int joint = static_cast<int>(rng.below(7));
+    bool found = false;  // a lift of xa with `joint` within 0.05 rad of a limit
+    for (int t = 0; t < 50 && !found; ++t) {
+      if (!w.arm.kinematics->solve(xa, rng, qa.data(), {})) continue;
+      const double lo = arm.lowerBound(joint), hi = arm.upperBound(joint);
+      found = qa[static_cast<std::size_t>(joint)] < lo + 0.05 || qa[static_cast<std::size_t>(joint)] > hi - 0.05;
+    }
+    if (!found || !w.arm.kinematics->solve(xb, rng, qb.data(), {})) continue;
+    ++edges;
+    auto arrives = [&](const engine::detail::TaskSteering& s, Eigen::Matrix3d* end_rotation) {
+      const auto iterates = s.controller(0, qa.data(), qb.data());
+      for (const auto& q : iterates) EXPECT_TRUE(arm.satisfiesBounds(q.data())) << "seed " << seed << " edge " << k;
+      if (iterates.empty()) return false;
+      if (end_rotation) w.arm.kinematics->jacobians(iterates.back().data(), jac, nullptr, end_rotation);
+      return (w.arm.kinematics->position(iterates.back().data()) - xb).norm() < 1e-3;
+    };
+    arrived_saturating += arrives(saturating, nullptr);
+    arrived_stopping += arrives(stopping, nullptr);
+    if (arrives(axis, &rend)) {
+      ++arrived_axis;
+      w.arm.kinematics->jacobians(qb.data(), jac, nullptr, &rb);
+      axis_on_target += rend.col(2).dot(rb.col(2)) > std::cos(0.05);
+    }
+  }
+  std::printf("%d edges from near a limit: %d arrive saturated, %d stopping at the limit; with the tool axis steered %d "
+              "arrive, %d of them within 0.05 rad of the target's axis\n",
+              edges, arrived_saturating, arrived_stopping, arrived_axis, axis_on_target);
+  EXPECT_GT(edges, 40) << "seed " << seed;
+  EXPECT_GT(arrived_saturating, arrived_stopping) << "seed " << seed;
+  EXPECT_GT(arrived_saturating, edges * 2 / 3) << "seed " << seed;
+  EXPECT_GT(arrived_axis, edges / 2) << "seed " << seed;
+  EXPECT_GT(axis_on_target, arrived_axis * 3 / 4) << "seed " << seed;
+}
+
 TEST(PartialEdge, FibrationRrtSolvesAnArmAtAWall) {
   const WallProblem w = wallProblem(true);
   engine::PlannerSettings s;

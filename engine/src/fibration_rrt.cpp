@@ -9,6 +9,7 @@
 
 #include "fibtree/scheduler/quantum_sizer.hpp"
 #include "fibtree/scheduler/scheduler.hpp"
+#include "arm_section.hpp"
 #include "node_planner.hpp"
 #include "outcome.hpp"
 #include "partial_section.hpp"
@@ -261,6 +262,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     }
     // Timed nodes extend forwards in time within the speed limit (spec A.7.6).
     if (node.space.isTimed()) setup.steering = std::make_shared<TimedSteering>(setup.steering, motion, setup.range);
+    // An arm's path shortcut by straight joint segments would leave its task space.
+    if (std::dynamic_pointer_cast<const TaskSteering>(setup.steering)) setup.shortcut_published = false;
     if (i == 0) root_setup = setup;
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }
@@ -330,11 +333,38 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i = 0; i < n; ++i)
     if (planners[i]->solved() && tree.isLeaf(i)) noteSolved(i);
 
+  // Arm sections run when the node starts and again whenever its children have published more
+  // paths (alternatives) than at the last run.
+  std::vector<std::atomic<std::size_t>> arm_paths_seen(n);
+  for (auto& a : arm_paths_seen) a.store(0);
+  auto armSections = [&](int id) {
+    return resolved.section_search && !settings.paper_defaults && !tree.isLeaf(id) && !planner_of(id).solved();
+  };
+  auto runArmSections = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
+    std::vector<const NodePlanner*> children;
+    std::size_t published = 0;
+    for (int c : tree.node(id).children) {
+      children.push_back(planners[c].get());
+      if (planners[c]->publishedPaths() == 0) return;
+      published += planners[c]->publishedPaths();
+    }
+    std::size_t seen = arm_paths_seen[id].load();
+    if (published <= seen || !arm_paths_seen[id].compare_exchange_strong(seen, published)) return;
+    const std::size_t before = planner_of(id).vertices();
+    const auto started_at = Clock::now();
+    const bool reached = ArmSectionSearch{tree, id, planner_of(id), children, rng, ctx, &stop}.run();
+    if (trace) trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+  };
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
-    // A node over task-space arms (not itself partial) has no section search: its straight
-    // segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
+    // A node over task-space arms (not itself partial) has no generic section search: its
+    // straight segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
+    // Outside the paper's mode it runs the arm section search instead (arm_section.hpp).
     const bool over_arms = tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering;
-    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !over_arms) {
+    if (over_arms) {
+      if (!started[id].exchange(true) && armSections(id)) runArmSections(id, rng, ctx);
+      return;
+    }
+    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
       const std::size_t before = planner_of(id).vertices();
@@ -368,6 +398,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
     sectionSearch(id, rng, w.ctx);
     timeAlternatives(id, w.ctx);
+    if (tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering && armSections(id))
+      runArmSections(id, rng, w.ctx);
     NodePlanner& planner = planner_of(id);
     PrioritizedFallback* fallback = id == 0 ? fallbackFor(planner) : nullptr;
     if (fallback && fallback->takeQuantum(planner.iterations())) {
