@@ -147,6 +147,7 @@ void runTaskRrt(const Problem& problem, const PlannerSettings& settings, const R
     propagation.cumulative_non_improving = true;
     propagation.zip_by_index = true;
     propagation.saturate_limits = false;
+    propagation.clamp_target_to_box = false;
   }
   std::shared_ptr<const Steering> steering =
       std::make_shared<TaskSteering>(map, spaces::Space::realVector(box_lo, box_hi), motion, propagation);

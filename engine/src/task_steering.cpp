@@ -44,7 +44,15 @@ std::vector<std::vector<double>> TaskSteering::controller(std::size_t arm, const
   const std::vector<bool> wraps = wrapping(space);
   std::vector<std::vector<double>> iterates;
   if (!space.satisfiesBounds(q_a) || !space.satisfiesBounds(q_b)) return iterates;
-  const Eigen::Vector3d x_b = kin.position(q_b);
+  // The TCP aims at the target's TCP clamped into the arm's box: a restriction sample perturbed
+  // in joint space has its TCP centimetres off a thin task box, and the straight TCP line towards
+  // it would leave the box (ending the edge) where the clamped one stays inside (the box is convex).
+  Eigen::Vector3d x_b = kin.position(q_b);
+  if (settings_.clamp_target_to_box)
+    for (int k = 0; k < 3; ++k) {
+      const int c = 3 * static_cast<int>(arm) + k;
+      x_b[k] = std::clamp(x_b[k], child_space_.lowerBound(c), child_space_.upperBound(c));
+    }
   Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q_a, n);
   Eigen::Matrix<double, 3, Eigen::Dynamic> jac(3, n), angular(3, n);
   Eigen::Matrix3d rotation;

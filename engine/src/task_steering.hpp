@@ -38,6 +38,8 @@ struct PropagationSettings {
   /// will): the partial section search follows a TCP path through a maze that only a tool held
   /// nearly square to the wall can enter (docs/DESIGN.md, vertical-maze).
   bool steer_tool_axis = false;
+  /// Aim each arm's TCP at the target's clamped into its box (off in task-rrt's authors' mode).
+  bool clamp_target_to_box = true;
   double axis_damping = 0.01;     ///< of the axis task's pseudo-inverse (rank 2 of 3 rows)
 };
 
