@@ -85,6 +85,8 @@ struct SolveOptions {
   // Issue 11, task space.
   bool joint_nearest = false;
   std::string task_rrt_mode = "fair";
+  // Issue 11, time.
+  bool untimed_nearest = false;
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -167,6 +169,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
   if (o.fallback_after) settings.fallback_after_iterations = *o.fallback_after;
   settings.tcp_nearest = !o.joint_nearest;
+  settings.timed_nearest = !o.untimed_nearest;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
     return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
   settings.task_rrt_mode = o.task_rrt_mode == "authors" ? engine::PlannerSettings::TaskRrtMode::Authors
@@ -371,6 +374,8 @@ int main(int argc, char** argv) {
                         "(default 4000; 0: never)");
   solve_cmd->add_flag("--joint-nearest", solve.joint_nearest,
                       "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
+  solve_cmd->add_flag("--untimed-nearest", solve.untimed_nearest,
+                      "Timed nodes find nearest neighbours by their metric alone, not among the vertices that reach the sample in time");
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
                         "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");
 

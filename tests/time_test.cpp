@@ -8,9 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "fibtree/collision/checker.hpp"
+#include "fibtree/engine/nearest.hpp"
 #include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/tree_store.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "cli_run.hpp"
@@ -366,4 +369,69 @@ TEST(ResultAxes, TheResultFileNamesItsColumns) {
   EXPECT_EQ(j["axes"].get<std::vector<std::string>>(), (std::vector<std::string>{"West.x", "West.y", "North.x", "North.y"}));
   ASSERT_FALSE(j["path"].empty());
   EXPECT_EQ(j["path"][0].size(), j["axes"].size());
+}
+
+// The timed nearest neighbour (spec A.7.6): the index filtered by reachability forwards in time
+// returns what a brute-force scan over the reachable vertices returns, bit for bit, on the
+// node's own metric and on a key stored after each state (the TCP-keyed nodes), as the tree
+// grows through several sealed kd-tree levels.
+TEST(TimedNearest, MatchesBruteForceOverTheReachableVertices) {
+  const spaces::Space space = sphereSpace(true, 0.8, 20.0);
+  const double klo[] = {-5, -5}, khi[] = {5, 5};
+  spaces::Space key_space = spaces::Space::realVector(klo, khi);
+  key_space.setMetric(spaces::Metric::LInfinity);
+  const int n = space.storageSize(), key = 2;
+  spaces::Rng rng(fibtree::testing::testSeed(1107));
+  engine::TreeStore store(n + key, 5000);
+  engine::NearestIndex by_state(space, store);
+  engine::NearestIndex by_key(key_space, store, n);
+  struct Reach {
+    const spaces::Space* space;
+    const engine::TreeStore* store;
+    const double* q;
+  };
+  auto accept = [](const void* context, engine::VertexId id) {
+    const auto* r = static_cast<const Reach*>(context);
+    return r->space->reachableInTime(r->store->state(id), r->q);
+  };
+  std::vector<double> row(static_cast<std::size_t>(n + key)), q(static_cast<std::size_t>(n));
+  int none = 0, some = 0;
+  for (int i = 0; i < 3000; ++i) {
+    space.sampleUniform(rng, row.data());
+    row[3] *= 0.5;  // vertices early in time, queries all over it: both outcomes occur
+    row[4] = row[0] + row[2];  // a key that is not a coordinate of the state
+    row[5] = row[1] - row[2];
+    store.add(row.data(), i ? 0 : engine::kNoVertex);
+    by_state.update();
+    by_key.update();
+    if ((i + 1) % 250 != 0) continue;
+    for (int k = 0; k < 60; ++k) {
+      space.sampleUniform(rng, q.data());
+      const double q_key[] = {q[0] + q[2], q[1] - q[2]};
+      const Reach reach{&space, &store, q.data()};
+      const engine::VertexFilter filter{accept, &reach};
+      for (const bool keyed : {false, true}) {
+        engine::VertexId want = engine::kNoVertex;
+        double want_d = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < store.size(); ++v) {
+          const double* s = store.state(static_cast<engine::VertexId>(v));
+          if (!space.reachableInTime(s, q.data())) continue;
+          const double d = keyed ? key_space.distance(q_key, s + n) : space.distance(q.data(), s);
+          if (d < want_d) {
+            want_d = d;
+            want = static_cast<engine::VertexId>(v);
+          }
+        }
+        double got_d = 0.0;
+        const engine::VertexId got =
+            keyed ? by_key.nearest(q_key, filter, &got_d) : by_state.nearest(q.data(), filter, &got_d);
+        ASSERT_EQ(got, want) << "after " << i + 1 << " vertices, keyed " << keyed;
+        ASSERT_EQ(got_d, want_d);
+        (want == engine::kNoVertex ? none : some) += 1;
+      }
+    }
+  }
+  EXPECT_GT(by_state.sealedCount(), 0u);
+  EXPECT_GT(none, 0);  // samples no vertex reaches (in the past, or too far too soon)
+  EXPECT_GT(some, none / 4);
 }

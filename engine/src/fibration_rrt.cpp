@@ -253,7 +253,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     }
     // Timed nodes extend forwards in time within the speed limit (spec A.7.6).
-    if (node.space.isTimed()) setup.steering = std::make_shared<TimedSteering>(setup.steering, motion, setup.range);
+    if (node.space.isTimed()) {
+      setup.steering = std::make_shared<TimedSteering>(setup.steering, motion, setup.range);
+      setup.timed_nearest = settings.timed_nearest && !settings.paper_defaults;
+    }
     if (i == 0) root_setup = setup;
     planners[i] = std::make_unique<NodePlanner>(std::move(setup));
   }

@@ -151,6 +151,8 @@ void NearestIndex::buildOne() {
 
 namespace {
 
+bool accepted(const VertexFilter* filter, VertexId id) { return !filter || filter->accept(filter->context, id); }
+
 struct Search {
   const spaces::Space& space;
   const double* states;
@@ -158,6 +160,7 @@ struct Search {
   std::size_t state_size;
   const int* axes;
   const double* query;
+  const VertexFilter* filter;
   bool linf;
   double& best;
   VertexId& best_id;
@@ -175,7 +178,7 @@ struct Search {
       for (auto i = node->node_type.lr.left; i < node->node_type.lr.right; ++i) {
         const VertexId id = ids[i];
         const double d = space.distance(query, states + i * state_size);
-        if (d < best || (d == best && id < best_id)) {
+        if ((d < best || (d == best && id < best_id)) && accepted(filter, id)) {
           best = d;
           best_id = id;
         }
@@ -211,20 +214,21 @@ struct Search {
 
 }  // namespace
 
-std::size_t NearestIndex::searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const {
+std::size_t NearestIndex::searchLevel(const Level& level, const double* query, const VertexFilter* filter, double& best,
+                                      VertexId& best_id) const {
   const std::size_t n = static_cast<std::size_t>(space_.storageSize());
   if (!level.tree || !level.tree->root_node) {
     for (std::size_t i = 0; i < level.view.count; ++i) {
       const VertexId id = level.ids[i];
       const double d = space_.distance(query, level.states.data() + i * n);
-      if (d < best || (d == best && id < best_id)) {
+      if ((d < best || (d == best && id < best_id)) && accepted(filter, id)) {
         best = d;
         best_id = id;
       }
     }
     return level.view.count;
   }
-  Search s{space_, level.states.data(), level.ids.data(), n, axes_.data(), query,
+  Search s{space_, level.states.data(), level.ids.data(), n, axes_.data(), query, filter,
            space_.metric() == spaces::Metric::LInfinity, best, best_id, 0, {}};
   double bound = 0.0;
   const auto& box = level.tree->root_bbox;
@@ -240,18 +244,28 @@ std::size_t NearestIndex::searchLevel(const Level& level, const double* query, d
 }
 
 VertexId NearestIndex::nearest(const double* query, double* distance, std::uint64_t* evaluations) const {
+  return search(query, nullptr, distance, evaluations);
+}
+
+VertexId NearestIndex::nearest(const double* query, const VertexFilter& filter, double* distance,
+                               std::uint64_t* evaluations) const {
+  return search(query, filter.accept ? &filter : nullptr, distance, evaluations);
+}
+
+VertexId NearestIndex::search(const double* query, const VertexFilter* filter, double* distance,
+                              std::uint64_t* evaluations) const {
   double best = std::numeric_limits<double>::infinity();
   VertexId best_id = kNoVertex;
   std::atomic<int>* slot = nullptr;
   const LevelSet* set = enter(slot);
   std::size_t evaluated = 0;
-  for (const auto& level : set->levels) evaluated += searchLevel(*level, query, best, best_id);
+  for (const auto& level : set->levels) evaluated += searchLevel(*level, query, filter, best, best_id);
   const std::size_t published = store_.size();
   evaluated += published - std::min(published, set->sealed);
   for (std::size_t i = set->sealed; i < published; ++i) {
     const auto id = static_cast<VertexId>(i);
     const double d = space_.distance(query, store_.state(id) + key_offset_);
-    if (d < best || (d == best && id < best_id)) {
+    if ((d < best || (d == best && id < best_id)) && accepted(filter, id)) {
       best = d;
       best_id = id;
     }

@@ -154,7 +154,7 @@ std::uint64_t NodePlanner::expand(std::uint64_t iterations, spaces::Rng& rng, co
     if (!drawSample(rng, sample, scratch)) continue;
     double d = 0.0;
     const VertexId near = nearestTo(sample, &d, &scratch.distance_evaluations);
-    if (!(d > 0.0)) continue;  // the sample is already in the tree
+    if (near == kNoVertex || !(d > 0.0)) continue;  // no vertex reaches it, or it is already in the tree
     const double* near_state = store_.state(near);
     if (!moveOneBlockOnly(rng, near_state, sample, d)) continue;
     if (setup_.steering) {
@@ -256,20 +256,21 @@ std::uint64_t NodePlanner::expandBuffered(std::uint64_t iterations, spaces::Rng&
     if (stop.stopRequested()) break;
     if (!drawSample(rng, sample, scratch)) continue;
     double d = 0.0;
-    std::int64_t parent = nearestTo(sample, &d, &scratch.distance_evaluations);
+    const VertexId nearest = nearestTo(sample, &d, &scratch.distance_evaluations);
+    std::int64_t parent = nearest;  // unused while near_state is null
     if (keys > 0 && !keyOf(sample, sample_key.data())) continue;
     scratch.distance_evaluations += out.size();
-    const double* near_state = store_.state(static_cast<VertexId>(parent));
+    const double* near_state = nearest == kNoVertex ? nullptr : store_.state(nearest);
     for (std::size_t k = 0; k < out.size(); ++k) {  // the quantum's own new vertices (a few dozen)
       const double dk = keys == 0 ? space_.distance(sample, out.states.data() + k * n)
                                   : key_space_.distance(sample_key.data(), out.keys.data() + k * keys);
-      if (dk < d) {
+      if (dk < d && mayReach(out.states.data() + k * n, sample)) {
         d = dk;
         parent = -static_cast<std::int64_t>(k) - 1;
         near_state = out.states.data() + k * n;
       }
     }
-    if (!(d > 0.0)) continue;
+    if (!near_state || !(d > 0.0)) continue;  // no vertex reaches it, or it is already in the tree
     if (!moveOneBlockOnly(rng, near_state, sample, d)) continue;
     if (setup_.steering) {
       scratch.chain.clear();
@@ -404,7 +405,19 @@ VertexId NodePlanner::addVertex(const double* q, VertexId parent) {
 }
 
 VertexId NodePlanner::nearestTo(const double* q, double* distance, std::uint64_t* evaluations) const {
-  if (key_size_ == 0) return index_.nearest(q, distance, evaluations);
+  struct Reach {
+    const NodePlanner* self;
+    const double* q;
+  } reach{this, q};
+  VertexFilter filter;
+  if (setup_.timed_nearest) {
+    filter.accept = [](const void* context, VertexId id) {
+      const auto* r = static_cast<const Reach*>(context);
+      return r->self->space_.reachableInTime(r->self->store_.state(id), r->q);
+    };
+    filter.context = &reach;
+  }
+  if (key_size_ == 0) return index_.nearest(q, filter, distance, evaluations);
   std::array<double, kStackState> stack;
   std::vector<double> heap(static_cast<std::size_t>(key_size_) > kStackState ? static_cast<std::size_t>(key_size_) : 0);
   double* key = heap.empty() ? stack.data() : heap.data();
@@ -412,7 +425,7 @@ VertexId NodePlanner::nearestTo(const double* q, double* distance, std::uint64_t
     if (distance) *distance = 0.0;  // no image: the caller skips the sample
     return 0;
   }
-  return index_.nearest(key, distance, evaluations);
+  return index_.nearest(key, filter, distance, evaluations);
 }
 
 VertexId NodePlanner::closestToGoal(double* distance) const {

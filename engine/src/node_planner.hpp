@@ -193,6 +193,11 @@ struct NodeSetup {
   /// (the stacked TCP positions of its arms) in L-infinity, not by the joint metric. The key is
   /// computed once per vertex and stored after its state. Null: the node's own metric.
   std::shared_ptr<const PartialMap> nearest_key;
+  /// Timed nodes (spec A.7.6): a vertex is a neighbour of a sample only if the sample is
+  /// reachable from it forwards in time within the speed limit (Space::reachableInTime); the
+  /// nearest such vertex under the index's metric (the key's, on keyed nodes). A sample no vertex
+  /// can reach is skipped. Off in the paper's mode.
+  bool timed_nearest = false;
 };
 
 class NodePlanner {
@@ -268,7 +273,13 @@ class NodePlanner {
   /// Writes the key of q into `key` (FK on keyed nodes); false when q has none.
   bool keyOf(const double* q, double* key) const;
   /// The nearest vertex to q under the index's metric (the key's, on keyed nodes).
+  /// Timed nearest (setup.timed_nearest): among vertices that reach q forwards in time; kNoVertex
+  /// (distance infinity) when none does.
   VertexId nearestTo(const double* q, double* distance, std::uint64_t* evaluations) const;
+  /// Whether vertex state `v` may be q's neighbour (always, unless timed_nearest).
+  bool mayReach(const double* v, const double* q) const {
+    return !setup_.timed_nearest || space_.reachableInTime(v, q);
+  }
   /// Books one more vertex against the budget (true when there is none).
   bool chargeVertex() { return !setup_.budget || setup_.budget->charge(bytes_per_vertex_); }
   void refundVertex() {

@@ -14,6 +14,8 @@ NodeSetup rootTreeSetup(const Problem& problem, const PlannerSettings& settings,
   setup.goal_bias = resolved.goal_bias;
   setup.max_vertices = settings.max_vertices;
   setup.budget = makeBudget(settings);
+  // A timed root: neighbours only among the vertices that reach the sample in time (spec A.7.6).
+  setup.timed_nearest = problem.space.isTimed() && settings.timed_nearest && !settings.paper_defaults;
   return setup;
 }
 

@@ -7,6 +7,7 @@
 #include "node_planner.hpp"
 #include "rrt.hpp"
 #include "task_steering.hpp"
+#include "time_section.hpp"
 
 namespace fibtree::engine::detail {
 namespace {
@@ -156,6 +157,9 @@ void runTaskRrt(const Problem& problem, const PlannerSettings& settings, const R
   setup.sampler = sampler;
   setup.steering = steering;
   setup.nearest_key = map;  // both modes: nearest by the TCPs (the authors' GNAT used their TCP metric)
+  // Fair mode on a timed root: the time-scaled extension of spec A.7.6 (as Fibration-RRT's).
+  if (!authors && problem.space.isTimed())
+    setup.steering = std::make_shared<TimedSteering>(setup.steering, motion, setup.range);
   NodePlanner node(std::move(setup));
   growRootTree(node, problem, settings, stop, result);
 

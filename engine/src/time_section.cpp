@@ -28,11 +28,58 @@ void setTimes(const spaces::Space& space, double t, double* q) {
     if (const int axis = space.timeAxis(g); axis >= 0) q[axis] = t;
 }
 
+// Whether the TCPs of `q` (a state of `node`) lie in the boxes of its task-space children,
+// widened by `tolerance`: states the section adds must keep the task band (checkPath tests it
+// at every state), though the segments between them may leave it, as shortcut segments do.
+bool tcpsInBoxes(const FibrationTree& tree, int node, const double* q, double tolerance) {
+  std::vector<double> tcp;
+  for (int c : tree.node(node).children) {
+    if (!tree.partialMap(c)) continue;
+    const spaces::Space& box = tree.node(c).space;
+    tcp.resize(static_cast<std::size_t>(box.storageSize()));
+    if (!tree.project(c, q, tcp.data())) return false;
+    for (int k = 0; k < box.storageSize(); ++k)
+      if (!(tcp[static_cast<std::size_t>(k)] >= box.lowerBound(k) - tolerance &&
+            tcp[static_cast<std::size_t>(k)] <= box.upperBound(k) + tolerance))
+        return false;
+  }
+  return true;
+}
+
+// Moves `q`, the point at fraction f between the states a and b of `node`, onto the boxes of
+// its task-space children: each TCP is aimed at the point at f between the TCPs of a and b
+// (clamped into its box) and lifted from q (the local IK solution first). False when a lift fails
+// or lands farther than `max_move` from q, which then keeps its value.
+bool ontoTaskBoxes(const FibrationTree& tree, int node, const double* a, const double* b, double f, double* q,
+                   spaces::Rng& rng, double max_move) {
+  const spaces::Space& space = tree.node(node).space;
+  std::vector<double> moved(q, q + space.storageSize()), tcp_a, tcp_b;
+  for (int c : tree.node(node).children) {
+    const PartialMap* map = tree.partialMap(c);
+    if (!map) continue;
+    const spaces::Space& box = tree.node(c).space;
+    const auto size = static_cast<std::size_t>(box.storageSize());
+    tcp_a.resize(size);
+    tcp_b.resize(size);
+    if (!map->project(a, tcp_a.data()) || !map->project(b, tcp_b.data())) return false;
+    for (std::size_t k = 0; k < size; ++k)
+      tcp_a[k] = std::clamp(tcp_a[k] + f * (tcp_b[k] - tcp_a[k]), box.lowerBound(static_cast<int>(k)),
+                            box.upperBound(static_cast<int>(k)));
+    if (!map->liftNear(tcp_a.data(), rng, moved.data())) return false;
+  }
+  if (space.distance(moved.data(), q) > max_move) return false;
+  std::copy(moved.begin(), moved.end(), q);
+  return true;
+}
+
 double timeOf(const spaces::Space& space, const double* q) {
   for (int g = 0; g < space.groupCount(); ++g)
     if (const int axis = space.timeAxis(g); axis >= 0) return q[axis];
   return 0.0;
 }
+
+// How far a cut point's TCP may leave its box: the task steering's own tolerance.
+constexpr double kTcpTolerance = 0.005;
 
 }  // namespace
 
@@ -56,12 +103,19 @@ bool TimeSectionSearch::run() {
   // Long segments are cut so that the robot can stop and wait part of the way along.
   const spaces::Space& base_space = child.space();
   std::vector<double> cut(static_cast<std::size_t>(base_space.storageSize()));
+  spaces::Rng lift_rng(0x1f7);  // IK restarts (fixed: the waypoints are a function of the path)
   for (std::size_t k = 1; k < base->states.size(); ++k) {
     const double* a = base->states[k - 1].data();
     const double* b = base->states[k].data();
     const int pieces = std::max(1, static_cast<int>(std::ceil(base_space.distance(a, b) / settings.max_piece)));
     for (int j = 1; j <= pieces; ++j) {
       base_space.interpolate(a, b, static_cast<double>(j) / pieces, cut.data());
+      // A cut point (or a point a shortcut of the child's path put on one of its segments) off
+      // the task band is moved onto it by IK; where that fails, the robot passes without stopping.
+      if (!tcpsInBoxes(tree, child_id, cut.data(), kTcpTolerance) &&
+          !(ontoTaskBoxes(tree, child_id, a, b, static_cast<double>(j) / pieces, cut.data(), lift_rng, settings.max_piece) &&
+            tcpsInBoxes(tree, child_id, cut.data(), kTcpTolerance)))
+        continue;
       std::vector<double> q = planner.setup().start;
       tree.insert(child_id, cut.data(), q.data());
       waypoints.push_back(std::move(q));

@@ -31,6 +31,13 @@ struct NearestIndexSettings {
   std::size_t leaf_size = 12;       ///< kd-tree leaf size
 };
 
+/// A predicate on vertices for filtered queries (a plain function and its context, so that the
+/// unfiltered search pays nothing). Called only for vertices nearer than the best accepted one.
+struct VertexFilter {
+  bool (*accept)(const void* context, VertexId id) = nullptr;
+  const void* context = nullptr;
+};
+
 class NearestIndex {
  public:
   NearestIndex(spaces::Space space, const TreeStore& store, NearestIndexSettings settings = {});
@@ -47,6 +54,10 @@ class NearestIndex {
   /// Exact nearest published vertex to `query`; kNoVertex when the store is empty. Adds the
   /// number of distances it evaluated to `*evaluations` when given (a deterministic work count).
   VertexId nearest(const double* query, double* distance = nullptr, std::uint64_t* evaluations = nullptr) const;
+  /// The nearest published vertex that `filter` accepts (exact, ties by the smaller id, as a scan
+  /// over the accepted vertices); kNoVertex, distance infinity, when it accepts none.
+  VertexId nearest(const double* query, const VertexFilter& filter, double* distance = nullptr,
+                   std::uint64_t* evaluations = nullptr) const;
 
   std::size_t sealedCount() const;
   /// Estimated bytes the index holds per vertex: its leaf-order copy of the state, id, kd-tree
@@ -59,7 +70,9 @@ class NearestIndex {
   struct LevelSet;
   void buildOne();
   /// Returns the number of distances evaluated.
-  std::size_t searchLevel(const Level& level, const double* query, double& best, VertexId& best_id) const;
+  std::size_t searchLevel(const Level& level, const double* query, const VertexFilter* filter, double& best,
+                          VertexId& best_id) const;
+  VertexId search(const double* query, const VertexFilter* filter, double* distance, std::uint64_t* evaluations) const;
 
   spaces::Space space_;
   const TreeStore& store_;

@@ -146,6 +146,12 @@ struct PlannerSettings {
   /// propagated state dropped; arms zipped by index; the non-improving count never reset).
   enum class TaskRrtMode { Fair, Authors };
   TaskRrtMode task_rrt_mode = TaskRrtMode::Fair;
+
+  // Path-velocity decomposition (issue 11, time; docs/DESIGN.md "Time").
+  /// Timed nodes find nearest neighbours only among vertices from which the sample is reachable
+  /// forwards in time within the speed limit (spec A.7.6); off: by the node's metric alone, the
+  /// sample's time then raised into reach. Not in the paper's mode.
+  bool timed_nearest = true;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
