@@ -86,7 +86,7 @@ struct SolveOptions {
   bool joint_nearest = false;
   std::string task_rrt_mode = "fair";
   // Issue 11, time.
-  bool untimed_nearest = false;
+  bool untimed_nearest = false, no_time_branches = false;
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -170,6 +170,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (o.fallback_after) settings.fallback_after_iterations = *o.fallback_after;
   settings.tcp_nearest = !o.joint_nearest;
   settings.timed_nearest = !o.untimed_nearest;
+  settings.time_branches = !o.no_time_branches;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
     return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
   settings.task_rrt_mode = o.task_rrt_mode == "authors" ? engine::PlannerSettings::TaskRrtMode::Authors
@@ -376,6 +377,8 @@ int main(int argc, char** argv) {
                       "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
   solve_cmd->add_flag("--untimed-nearest", solve.untimed_nearest,
                       "Timed nodes find nearest neighbours by their metric alone, not among the vertices that reach the sample in time");
+  solve_cmd->add_flag("--no-time-branches", solve.no_time_branches,
+                      "A time fiber's section search follows only the paths its child publishes, not other branches of its tree");
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
                         "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");
 

@@ -92,6 +92,7 @@ add_test(NAME CMakePackage.Consumer-subdirectory
 endif()
 # Issue 11, time: timed robots, moving obstacles, time goals and the time fiber.
 fibtree_test(time_test time_test.cpp)
+target_include_directories(time_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_compile_definitions(time_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
 add_dependencies(time_test fibtree)
 # Issue 11, the Hopf fibration (spaces/hopf.hpp).

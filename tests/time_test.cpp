@@ -17,6 +17,8 @@
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "cli_run.hpp"
+#include "node_planner.hpp"
+#include "time_section.hpp"
 #include "test_seed.hpp"
 
 #include <algorithm>
@@ -383,7 +385,7 @@ TEST(TimedNearest, MatchesBruteForceOverTheReachableVertices) {
   const int n = space.storageSize(), key = 2;
   spaces::Rng rng(fibtree::testing::testSeed(1107));
   engine::TreeStore store(n + key, 5000);
-  engine::NearestIndex by_state(space, store);
+  engine::NearestIndex by_state(space, store, 0);  // the state itself, a key after it
   engine::NearestIndex by_key(key_space, store, n);
   struct Reach {
     const spaces::Space* space;
@@ -434,4 +436,110 @@ TEST(TimedNearest, MatchesBruteForceOverTheReachableVertices) {
   EXPECT_GT(by_state.sealedCount(), 0u);
   EXPECT_GT(none, 0);  // samples no vertex reaches (in the past, or too far too soon)
   EXPECT_GT(some, none / 4);
+}
+
+namespace {
+
+// A wall across x = 2 with two gaps, north (y in (1, 2)) and south (y in (-2, -1)); a sphere of
+// radius 0.45 parked in the north gap for the whole [0, 20] s (it creeps 0.01 along x).
+std::shared_ptr<collision::World> twoGapWorld() {
+  auto world = std::make_shared<collision::World>();
+  auto wall = [&](const char* name, double y_lo, double y_hi) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(2.0, 0.5 * (y_lo + y_hi), 0.0);
+    world->add(name, collision::Shape::box(Eigen::Vector3d(0.4, y_hi - y_lo, 2.0)), pose);
+  };
+  wall("middle", -1.0, 1.0);
+  wall("north", 2.0, 5.0);
+  wall("south", -5.0, -2.0);
+  collision::MovingObstacle parked;
+  parked.name = "Parked";
+  parked.model = sphere(0.45);
+  parked.start = {2.0, 1.5, 0};
+  parked.goal = {2.01, 1.5, 0};
+  parked.time_start = 0;
+  parked.time_goal = 20;
+  world->addMoving(parked);
+  return world;
+}
+
+engine::Problem twoGapProblem() {
+  engine::Problem p = crossingProblem();
+  p.name = "two-gaps-in-time";
+  p.world = twoGapWorld();
+  return p;
+}
+
+}  // namespace
+
+// The child's first path goes through the north gap, which the parked sphere blocks at every
+// time: no timing of it works, and the time section must take the other branch of the child's
+// tree (the south gap). Trees built by hand, so the first path is the blocked one.
+TEST(TimeSection, AbandonsARouteBlockedForTheWholeIntervalForAnotherBranch) {
+  const engine::Problem p = twoGapProblem();
+  const std::vector<std::shared_ptr<const collision::RobotModel>> models{sphere(0.2)};
+  auto checker = [&](bool timed) {
+    return std::make_shared<const collision::ValidityChecker>(sphereSpace(timed), p.world,
+                                                              std::vector<collision::RobotPlacement>{{models[0], 0}});
+  };
+  auto root_motion = std::make_shared<collision::MotionValidator>(checker(true), 0.01);
+  auto child_motion = std::make_shared<collision::MotionValidator>(checker(false), 0.01);
+  engine::NodeSetup child_setup;
+  child_setup.motion = child_motion;
+  child_setup.start = {0, 0, 0};
+  child_setup.goal = std::make_shared<engine::BallGoal>(child_motion->checker().space(), std::vector<double>{4, 0, 0}, 0.05);
+  child_setup.stop_when_solved = false;
+  engine::NodePlanner child(child_setup);
+  collision::CollisionContext ctx;
+  bool reached = false;
+  // The north route first (the published path), then the south one: two branches of the tree.
+  child.addChain(0, {{1.2, 1.5, 0}, {2.8, 1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  child.addChain(0, {{1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  ASSERT_EQ(child.publishedPaths(), 1u);
+  ASSERT_GT(child.solution()->states[1][1], 1.0);  // the first path is the north one
+
+  auto root_setup = [&] {
+    engine::NodeSetup s;
+    s.motion = root_motion;
+    s.start = p.start;
+    s.goal = std::make_shared<engine::ProblemGoal>(p);
+    return s;
+  };
+  {  // the published path alone: every timing meets the parked sphere
+    engine::NodePlanner root(root_setup());
+    EXPECT_FALSE((engine::detail::TimeSectionSearch{p.tree, 0, root, child, ctx, nullptr, child.solution()}.run()));
+  }
+  engine::NodePlanner root(root_setup());
+  engine::detail::ChildBranches branches(p.tree, 0, root.setup(), child, fibtree::testing::testSeed(11));
+  bool solved = false;
+  for (int k = 0; k < 16 && !solved; ++k) {
+    const auto branch = branches.next(nullptr);
+    ASSERT_TRUE(branch);
+    solved = engine::detail::TimeSectionSearch{p.tree, 0, root, child, ctx, nullptr, branch.get()}.run();
+  }
+  EXPECT_EQ(branches.goalVertices(), 2u);
+  ASSERT_TRUE(solved);
+  const std::vector<std::vector<double>> path = root.path();
+  const engine::PathCheck check = engine::checkPath(p, path);
+  EXPECT_TRUE(check.valid) << check.reason;
+  bool south = false;
+  for (const auto& q : path) south = south || q[1] < -1.0;
+  EXPECT_TRUE(south);
+}
+
+// The built-in PathVelocity scenario at one thread, a fixed seed, a vertex budget (not the
+// clock): it solves and its path passes the independent check (time, speed, moving arms, TCP band).
+TEST(PathVelocityDecomposition, SolvesAndChecks) {
+  const engine::Problem p = scenarios::loadFile(scenarios::resolve("path-velocity-decomposition"));
+  engine::PlannerSettings settings;
+  settings.seed = fibtree::testing::testSeed(1);
+  settings.threads = 1;
+  settings.time_limit_s = 600;
+  settings.max_vertices = 400000;
+  const engine::Result r = engine::solve(p, settings);
+  ASSERT_EQ(r.status, engine::Status::Exact) << r.message;
+  const engine::PathCheck check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
 }

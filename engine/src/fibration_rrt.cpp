@@ -326,16 +326,16 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     // A node over task-space arms (not itself partial) has no section search: its straight
     // segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
+    // A time fiber times each path its child publishes, the first included (timeAlternatives).
     const bool over_arms = tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering;
-    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !over_arms) {
+    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !over_arms &&
+        !hasTimeFiber(tree, id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
       const bool reached = tree.kindBelow(id) == FibrationKind::Partial
                                ? PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run()
-                           : hasTimeFiber(tree, id)
-                               ? TimeSectionSearch{tree, id, planner_of(id), *children[0], ctx, &stop}.run()
                                : SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
@@ -345,17 +345,47 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   // included): a base path that cannot be timed around the moving obstacles is common, and
   // timing another one is cheap next to sampling the time fiber.
   std::vector<std::atomic<std::size_t>> timed_paths(n);
-  for (auto& t : timed_paths) t.store(1);
+  for (auto& t : timed_paths) t.store(0);
+  constexpr std::uint64_t kBranchEvery = 4;  // the rest of the node's quanta grow its own tree
+  std::vector<std::unique_ptr<ChildBranches>> branches(n);
+  std::vector<std::atomic<std::uint64_t>> branch_calls(n);
+  std::vector<std::atomic<bool>> branch_busy(n);
+  for (int i = 0; i < n; ++i) {
+    branch_calls[i].store(0);
+    branch_busy[i].store(false);
+    if (hasTimeFiber(tree, i) && !settings.paper_defaults && settings.time_branches)
+      branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[tree.node(i).children[0]],
+                                                    spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x7b));
+  }
   auto timeAlternatives = [&](int id, collision::CollisionContext& ctx) {
     if (!resolved.section_search || !hasTimeFiber(tree, id) || planner_of(id).solved()) return;
     const NodePlanner& child = *planners[tree.node(id).children[0]];
-    for (std::size_t k = timed_paths[id].load(); k < child.publishedPaths(); k = timed_paths[id].load())
-      if (timed_paths[id].compare_exchange_strong(k, k + 1) &&
-          TimeSectionSearch{tree, id, planner_of(id), child, ctx, &stop, child.publishedPath(k)}.run())
-        return;
+    for (std::size_t k = timed_paths[id].load(); k < child.publishedPaths(); k = timed_paths[id].load()) {
+      if (!timed_paths[id].compare_exchange_strong(k, k + 1)) continue;
+      const std::size_t before = planner_of(id).vertices();
+      const auto started_at = Clock::now();
+      const bool reached = TimeSectionSearch{tree, id, planner_of(id), child, ctx, &stop, child.publishedPath(k)}.run();
+      if (trace)
+        trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+      if (reached) return;
+    }
+    // Then, every few of the node's quanta, a path through another branch of the child's tree.
+    if (!branches[id] || branch_calls[id].fetch_add(1) % kBranchEvery != 0 || branch_busy[id].exchange(true)) return;
+    if (const auto branch = branches[id]->next(&stop)) {
+      const std::size_t before = planner_of(id).vertices();
+      const auto started_at = Clock::now();
+      const bool reached = TimeSectionSearch{tree, id, planner_of(id), child, ctx, &stop, branch.get()}.run();
+      if (trace)
+        trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+    }
+    branch_busy[id].store(false, std::memory_order_release);
   };
   if (settings.deterministic) {
-    runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved, trace.get());
+    auto sections = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
+      sectionSearch(id, rng, ctx);
+      timeAlternatives(id, ctx);  // serial in the round: the child's published paths are the merges'
+    };
+    runRounds(sched, planners, settings, stop, workers, sizer, sections, noteSolved, trace.get());
   } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
     WorkerState& w = workers[static_cast<std::size_t>(worker)];
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));

@@ -1,5 +1,7 @@
 #include "time_section.hpp"
 
+#include "fibtree/engine/shortcut.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -104,32 +106,50 @@ bool TimeSectionSearch::run() {
   const spaces::Space& base_space = child.space();
   std::vector<double> cut(static_cast<std::size_t>(base_space.storageSize()));
   spaces::Rng lift_rng(0x1f7);  // IK restarts (fixed: the waypoints are a function of the path)
+  std::vector<double> previous = base->states.front();  // the last waypoint kept (child state)
+  bool ends_at_child_goal = false;  // the last waypoint is the child path's end
   for (std::size_t k = 1; k < base->states.size(); ++k) {
     const double* a = base->states[k - 1].data();
     const double* b = base->states[k].data();
     const int pieces = std::max(1, static_cast<int>(std::ceil(base_space.distance(a, b) / settings.max_piece)));
     for (int j = 1; j <= pieces; ++j) {
-      base_space.interpolate(a, b, static_cast<double>(j) / pieces, cut.data());
+      const double f = static_cast<double>(j) / pieces;
+      base_space.interpolate(a, b, f, cut.data());
       // A cut point (or a point a shortcut of the child's path put on one of its segments) off
-      // the task band is moved onto it by IK; where that fails, the robot passes without stopping.
+      // the task band is moved onto it by IK, and kept if the static world allows the way there
+      // and on to the segment's end; else the robot passes it without stopping.
       if (!tcpsInBoxes(tree, child_id, cut.data(), kTcpTolerance) &&
-          !(ontoTaskBoxes(tree, child_id, a, b, static_cast<double>(j) / pieces, cut.data(), lift_rng, settings.max_piece) &&
-            tcpsInBoxes(tree, child_id, cut.data(), kTcpTolerance)))
+          !(ontoTaskBoxes(tree, child_id, a, b, f, cut.data(), lift_rng, settings.max_pull) &&
+            tcpsInBoxes(tree, child_id, cut.data(), kTcpTolerance) &&
+            child.motion().checkMotion(previous.data(), cut.data(), ctx) &&
+            child.motion().checkMotion(cut.data(), b, ctx))) {
         continue;
+      }
+      previous = cut;
+      ends_at_child_goal = k + 1 == base->states.size() && j == pieces;
       std::vector<double> q = planner.setup().start;
       tree.insert(child_id, cut.data(), q.data());
       waypoints.push_back(std::move(q));
     }
   }
   spaces::Rng goal_rng(0x7173);
-  std::vector<double> goal(n);
+  std::vector<double> goal(n), target(n);
   std::vector<double> goal_times;  // the region's times, tried in order for the last segment
   for (int k = 0; k < settings.goal_time_tries; ++k) {
     planner.setup().goal->sampleGoal(goal_rng, goal.data());
     goal_times.push_back(timeOf(space, goal.data()));
   }
   std::sort(goal_times.begin(), goal_times.end());
-  waypoints.push_back(goal);
+  // The child's end is in the node's goal region at a goal time (its TCP at the target): the
+  // search ends there. Else it goes on to a goal state (an IK solution of the target).
+  bool end_in_goal = false;
+  if (ends_at_child_goal && !waypoints.empty()) {
+    target = waypoints.back();
+    setTimes(space, goal_times.back(), target.data());
+    end_in_goal = planner.setup().goal->satisfied(target.data());
+  }
+  if (!end_in_goal) waypoints.push_back(goal);
+  if (waypoints.empty()) return false;
 
   // Depth-first search over (next waypoint, time): moving on at full speed first, else waiting
   // `wait` seconds in place; (waypoint, wait slot) pairs are visited once, so the search ends.
@@ -139,7 +159,6 @@ bool TimeSectionSearch::run() {
   };
   std::vector<Open> open{{0, 0}};
   std::set<std::pair<std::size_t, long>> seen;
-  std::vector<double> target(n);
   while (!open.empty()) {
     if (stop && stop->stopRequested()) return false;
     const Open o = open.back();
@@ -180,6 +199,49 @@ bool TimeSectionSearch::run() {
     }
   }
   return planner.solved();
+}
+
+ChildBranches::ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
+                             std::uint64_t seed, std::size_t scan_per_call)
+    : tree_(tree), node_(node), goal_(node_setup.goal), lifted_(node_setup.start), child_(child), rng_(seed),
+      scan_per_call_(scan_per_call) {
+  const spaces::Space& space = tree.node(node).space;
+  std::vector<double> sample(lifted_.size());
+  spaces::Rng goal_rng(0x7173);
+  for (int k = 0; k < 16; ++k) {
+    goal_->sampleGoal(goal_rng, sample.data());
+    goal_time_ = std::max(goal_time_, timeOf(space, sample.data()));
+  }
+}
+
+std::unique_ptr<PathSnapshot> ChildBranches::next(const scheduler::StopToken* stop) {
+  const TreeStore& store = child_.store();
+  const std::size_t size = store.size(), end = std::min(size, scanned_ + scan_per_call_);
+  const int child_id = tree_.node(node_).children[0];
+  for (; scanned_ < end; ++scanned_) {
+    tree_.insert(child_id, store.state(static_cast<VertexId>(scanned_)), lifted_.data());
+    setTimes(tree_.node(node_).space, goal_time_, lifted_.data());
+    if (goal_->satisfied(lifted_.data())) goal_vertices_.push_back(static_cast<VertexId>(scanned_));
+  }
+  if (goal_vertices_.empty()) return nullptr;
+  const auto n = static_cast<std::size_t>(child_.space().storageSize());
+  auto path = std::make_unique<PathSnapshot>();
+  for (VertexId v = goal_vertices_[rng_.below(goal_vertices_.size())]; v != kNoVertex; v = store.parent(v))
+    path->states.emplace_back(store.state(v), store.state(v) + n);
+  std::reverse(path->states.begin(), path->states.end());
+  if (path->states.size() > 2) {
+    ShortcutSettings shortcut;  // as published paths (node_planner.cpp): bounded by attempts
+    shortcut.time_limit_s = 1e9;
+    shortcut.max_failures = 60;
+    shortcut.max_attempts = 600;
+    shortcut.seed = rng_.next();
+    path->states = shortcutPath(child_.motion(), std::move(path->states), shortcut, stop).path;
+  }
+  path->cumulative.push_back(0.0);
+  for (std::size_t i = 1; i < path->states.size(); ++i)
+    path->cumulative.push_back(path->cumulative.back() +
+                               child_.space().distance(path->states[i - 1].data(), path->states[i].data()));
+  return path;
 }
 
 TimedSteering::TimedSteering(std::shared_ptr<const Steering> inner, std::shared_ptr<const collision::MotionValidator> motion,

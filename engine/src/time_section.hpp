@@ -17,6 +17,7 @@ struct TimeSectionSettings {
   double wait = 0.5;      ///< the spec's wait step
   int goal_time_tries = 8; ///< goal times sampled for the last segment
   double max_piece = 0.25; ///< base path segments are cut into pieces no longer than this (base metric)
+  double max_pull = 0.5;   ///< how far IK may move a cut point onto the task band (base metric)
 };
 
 /// The section search of a node whose fiber is its time coordinate: the child's solution path
@@ -37,6 +38,35 @@ struct TimeSectionSearch {
 
   /// True when the node's goal was reached (the node is then solved).
   bool run();
+};
+
+/// Paths of a node's child through other branches of its tree (the routes its first path and
+/// alternatives do not take; a route a moving obstacle blocks for the whole time is abandoned
+/// this way): each call picks a vertex of the child's tree whose lift is in the node's goal
+/// region at the region's latest time (for PathVelocity: a TCP within 0.5 of the target, where
+/// the child aims at 0.1, so both routes round the pillar have such vertices) uniformly among
+/// those found so far, and returns the child's tree path to it, shortcut as published paths
+/// are. Scans at most `scan_per_call` new vertices per call. Threading: one caller at a time
+/// (the child may grow meanwhile).
+class ChildBranches {
+ public:
+  ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
+                std::uint64_t seed, std::size_t scan_per_call = 20000);
+  /// Null while no vertex of the child's tree lifts into the goal region.
+  std::unique_ptr<PathSnapshot> next(const scheduler::StopToken* stop);
+  std::size_t goalVertices() const { return goal_vertices_.size(); }
+
+ private:
+  const FibrationTree& tree_;
+  int node_;
+  std::shared_ptr<const GoalRegion> goal_;
+  std::vector<double> lifted_;  ///< the node's start, the child's coordinates written into it
+  double goal_time_ = 0.0;       ///< the latest goal time sampled
+  const NodePlanner& child_;
+  spaces::Rng rng_;
+  std::size_t scan_per_call_;
+  std::size_t scanned_ = 0;
+  std::vector<VertexId> goal_vertices_;
 };
 
 /// True when `node`'s only fiber axis is a time coordinate (a Projection_TimeBased edge below it).

@@ -152,6 +152,10 @@ struct PlannerSettings {
   /// forwards in time within the speed limit (spec A.7.6); off: by the node's metric alone, the
   /// sample's time then raised into reach. Not in the paper's mode.
   bool timed_nearest = true;
+  /// A time fiber's section search also follows paths through other branches of its child's
+  /// tree (to goal vertices drawn uniformly), not only the paths the child publishes. Not in the
+  /// paper's mode.
+  bool time_branches = true;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
