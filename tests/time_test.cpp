@@ -513,9 +513,10 @@ TEST(TimeSection, AbandonsARouteBlockedForTheWholeIntervalForAnotherBranch) {
   }
   engine::NodePlanner root(root_setup());
   engine::detail::ChildBranches branches(p.tree, 0, root.setup(), child, fibtree::testing::testSeed(11));
+  branches.fresh_trees = false;  // the hand-built tree's branches only
   bool solved = false;
   for (int k = 0; k < 16 && !solved; ++k) {
-    const auto branch = branches.next(nullptr);
+    const auto branch = branches.next(ctx, nullptr);
     ASSERT_TRUE(branch);
     solved = engine::detail::TimeSectionSearch{p.tree, 0, root, child, ctx, nullptr, branch.get()}.run();
   }

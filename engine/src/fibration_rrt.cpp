@@ -346,12 +346,13 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   // timing another one is cheap next to sampling the time fiber.
   std::vector<std::atomic<std::size_t>> timed_paths(n);
   for (auto& t : timed_paths) t.store(0);
-  constexpr std::uint64_t kBranchEvery = 4;  // the rest of the node's quanta grow its own tree
   std::vector<std::unique_ptr<ChildBranches>> branches(n);
-  std::vector<std::atomic<std::uint64_t>> branch_calls(n);
+  // Vertices the branch sections added, held to at most the node's own iterations: a blocked
+  // route costs a section thousands of wait states, and the node's RRT must keep its share.
+  std::vector<std::atomic<std::uint64_t>> branch_vertices(n);
   std::vector<std::atomic<bool>> branch_busy(n);
   for (int i = 0; i < n; ++i) {
-    branch_calls[i].store(0);
+    branch_vertices[i].store(0);
     branch_busy[i].store(false);
     if (hasTimeFiber(tree, i) && !settings.paper_defaults && settings.time_branches)
       branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[tree.node(i).children[0]],
@@ -369,12 +370,18 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
       if (reached) return;
     }
-    // Then, every few of the node's quanta, a path through another branch of the child's tree.
-    if (!branches[id] || branch_calls[id].fetch_add(1) % kBranchEvery != 0 || branch_busy[id].exchange(true)) return;
-    if (const auto branch = branches[id]->next(&stop)) {
-      const std::size_t before = planner_of(id).vertices();
+    // Then a path through another branch of the child's tree, while the vertices such sections
+    // added stay within the node's own iterations.
+    NodePlanner& planner = planner_of(id);
+    if (!branches[id] || branch_vertices[id].load() > planner.iterations() || branch_busy[id].exchange(true)) return;
+    std::uint64_t fresh_iterations = 0;
+    const auto branch = branches[id]->next(ctx, &stop, &fresh_iterations);
+    branch_vertices[id].fetch_add(fresh_iterations);
+    if (branch) {
+      const std::size_t before = planner.vertices();
       const auto started_at = Clock::now();
-      const bool reached = TimeSectionSearch{tree, id, planner_of(id), child, ctx, &stop, branch.get()}.run();
+      const bool reached = TimeSectionSearch{tree, id, planner, child, ctx, &stop, branch.get()}.run();
+      branch_vertices[id].fetch_add(planner.vertices() - before);
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
     }

@@ -214,7 +214,26 @@ ChildBranches::ChildBranches(const FibrationTree& tree, int node, const NodeSetu
   }
 }
 
-std::unique_ptr<PathSnapshot> ChildBranches::next(const scheduler::StopToken* stop) {
+std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
+                                                  std::uint64_t* work) {
+  if (fresh_trees && calls_++ % 2 == 1) {
+    NodeSetup setup = child_.setup();
+    setup.budget = nullptr;  // a bounded, short-lived tree
+    setup.max_vertices = fresh_vertices;
+    setup.stop_when_solved = true;
+    setup.publish_alternatives = false;
+    setup.shortcut_published = true;
+    setup.shortcut_seed = rng_.next();
+    NodePlanner fresh(std::move(setup));
+    scheduler::StopToken local(stop);  // a full fresh tree stops itself only
+    spaces::Rng rng(rng_.next());
+    ExtendScratch scratch;
+    scratch.fit(child_.space().storageSize(), child_.space().storageSize());
+    while (!fresh.solved() && !local.stopRequested()) fresh.expand(256, rng, ctx, scratch, local);
+    if (work) *work += fresh.iterations();
+    if (fresh.solved()) return std::make_unique<PathSnapshot>(*fresh.solution());
+    if (stop && stop->stopRequested()) return nullptr;
+  }
   const TreeStore& store = child_.store();
   const std::size_t size = store.size(), end = std::min(size, scanned_ + scan_per_call_);
   const int child_id = tree_.node(node_).children[0];

@@ -52,8 +52,12 @@ class ChildBranches {
  public:
   ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
                 std::uint64_t seed, std::size_t scan_per_call = 20000);
-  /// Null while no vertex of the child's tree lifts into the goal region.
-  std::unique_ptr<PathSnapshot> next(const scheduler::StopToken* stop);
+  /// Null while no vertex of the child's tree lifts into the goal region. Every other call
+  /// instead grows a fresh tree of the child (its setup, a new seed, at most `fresh_vertices`)
+  /// until it solves and returns its path: one tree reaches its goal region by one route, and
+  /// an independent one may take another. Adds the fresh tree's iterations to `work`.
+  std::unique_ptr<PathSnapshot> next(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
+                                     std::uint64_t* work = nullptr);
   std::size_t goalVertices() const { return goal_vertices_.size(); }
 
  private:
@@ -67,6 +71,11 @@ class ChildBranches {
   std::size_t scan_per_call_;
   std::size_t scanned_ = 0;
   std::vector<VertexId> goal_vertices_;
+  std::uint64_t calls_ = 0;
+
+ public:
+  std::size_t fresh_vertices = 100000;
+  bool fresh_trees = true;
 };
 
 /// True when `node`'s only fiber axis is a time coordinate (a Projection_TimeBased edge below it).
