@@ -509,7 +509,7 @@ TEST(TimeSection, AbandonsARouteBlockedForTheWholeIntervalForAnotherBranch) {
   };
   {  // the published path alone: every timing meets the parked sphere
     engine::NodePlanner root(root_setup());
-    EXPECT_FALSE((engine::detail::TimeSectionSearch{p.tree, 0, root, child, ctx, nullptr, child.solution()}.run()));
+    EXPECT_FALSE((engine::detail::TimeSectionSearch{{p.tree, 0, root, child, ctx, nullptr}, child.solution()}.run()));
   }
   engine::NodePlanner root(root_setup());
   engine::detail::ChildBranches branches(p.tree, 0, root.setup(), child, fibtree::testing::testSeed(11));
@@ -518,7 +518,7 @@ TEST(TimeSection, AbandonsARouteBlockedForTheWholeIntervalForAnotherBranch) {
   for (int k = 0; k < 16 && !solved; ++k) {
     const auto branch = branches.next(ctx, nullptr);
     ASSERT_TRUE(branch);
-    solved = engine::detail::TimeSectionSearch{p.tree, 0, root, child, ctx, nullptr, branch.get()}.run();
+    solved = engine::detail::TimeSectionSearch{{p.tree, 0, root, child, ctx, nullptr}, branch.get()}.run();
   }
   EXPECT_EQ(branches.goalVertices(), 2u);
   ASSERT_TRUE(solved);

@@ -365,7 +365,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       if (!timed_paths[id].compare_exchange_strong(k, k + 1)) continue;
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
-      const bool reached = TimeSectionSearch{tree, id, planner_of(id), child, ctx, &stop, child.publishedPath(k)}.run();
+      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, child.publishedPath(k)}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
       if (reached) return;
@@ -380,7 +380,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (branch) {
       const std::size_t before = planner.vertices();
       const auto started_at = Clock::now();
-      const bool reached = TimeSectionSearch{tree, id, planner, child, ctx, &stop, branch.get()}.run();
+      const bool reached = TimeSectionSearch{{tree, id, planner, child, ctx, &stop}, branch.get()}.run();
       branch_vertices[id].fetch_add(planner.vertices() - before);
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());

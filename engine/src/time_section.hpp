@@ -9,6 +9,7 @@
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/engine/fibration_tree.hpp"
 #include "node_planner.hpp"
+#include "section_inputs.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -25,13 +26,7 @@ struct TimeSectionSettings {
 /// time is retried after waiting in place for `wait` seconds, until the time runs out. The last
 /// segment goes to the goal's configuration at a goal time (the region's samples), no earlier than
 /// full speed allows. Every valid state it reaches stays in the node's tree.
-struct TimeSectionSearch {
-  const FibrationTree& tree;
-  int node;
-  NodePlanner& planner;
-  const NodePlanner& child;
-  collision::CollisionContext& ctx;
-  const scheduler::StopToken* stop = nullptr;
+struct TimeSectionSearch : SectionInputs {
   /// The base path to follow; null: the child's first solution.
   const PathSnapshot* path = nullptr;
   TimeSectionSettings settings = {};
