@@ -23,9 +23,11 @@ struct TimeSectionSettings {
 
 /// The section search of a node whose fiber is its time coordinate: the child's solution path
 /// (configurations) is timed at full speed from the node's start; a segment that collides at its
-/// time is retried after waiting in place for `wait` seconds, until the time runs out. The last
-/// segment goes to the goal's configuration at a goal time (the region's samples), no earlier than
-/// full speed allows. Every valid state it reaches stays in the node's tree.
+/// time is retried after waiting in place for `wait` seconds, until the time runs out. Waypoints
+/// keep the TCPs of task-space children in their boxes (moved there by IK, else passed without
+/// stopping). The last waypoint is the path's end when it lifts into the goal region, else the
+/// goal's configuration, reached at a goal time (the region's samples), no earlier than full
+/// speed allows. Every valid state it reaches stays in the node's tree.
 struct TimeSectionSearch : SectionInputs {
   /// The base path to follow; null: the child's first solution.
   const PathSnapshot* path = nullptr;
@@ -54,6 +56,8 @@ class ChildBranches {
   std::unique_ptr<PathSnapshot> next(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
                                      std::uint64_t* work = nullptr);
   std::size_t goalVertices() const { return goal_vertices_.size(); }
+  std::size_t fresh_vertices = 100000;  ///< bound on each fresh tree
+  bool fresh_trees = true;              ///< off: tree paths of the child's own tree only
 
  private:
   const FibrationTree& tree_;
@@ -67,10 +71,6 @@ class ChildBranches {
   std::size_t scanned_ = 0;
   std::vector<VertexId> goal_vertices_;
   std::uint64_t calls_ = 0;
-
- public:
-  std::size_t fresh_vertices = 100000;
-  bool fresh_trees = true;
 };
 
 /// True when `node`'s only fiber axis is a time coordinate (a Projection_TimeBased edge below it).
