@@ -8,12 +8,17 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "fibtree/collision/checker.hpp"
+#include "fibtree/engine/nearest.hpp"
 #include "fibtree/engine/path_check.hpp"
+#include "fibtree/engine/tree_store.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "cli_run.hpp"
+#include "node_planner.hpp"
+#include "time_section.hpp"
 #include "test_seed.hpp"
 
 #include <algorithm>
@@ -366,4 +371,176 @@ TEST(ResultAxes, TheResultFileNamesItsColumns) {
   EXPECT_EQ(j["axes"].get<std::vector<std::string>>(), (std::vector<std::string>{"West.x", "West.y", "North.x", "North.y"}));
   ASSERT_FALSE(j["path"].empty());
   EXPECT_EQ(j["path"][0].size(), j["axes"].size());
+}
+
+// The timed nearest neighbour (spec A.7.6): the index filtered by reachability forwards in time
+// returns what a brute-force scan over the reachable vertices returns, bit for bit, on the
+// node's own metric and on a key stored after each state (the TCP-keyed nodes), as the tree
+// grows through several sealed kd-tree levels.
+TEST(TimedNearest, MatchesBruteForceOverTheReachableVertices) {
+  const spaces::Space space = sphereSpace(true, 0.8, 20.0);
+  const double klo[] = {-5, -5}, khi[] = {5, 5};
+  spaces::Space key_space = spaces::Space::realVector(klo, khi);
+  key_space.setMetric(spaces::Metric::LInfinity);
+  const int n = space.storageSize(), key = 2;
+  spaces::Rng rng(fibtree::testing::testSeed(1107));
+  engine::TreeStore store(n + key, 5000);
+  engine::NearestIndex by_state(space, store, 0);  // the state itself, a key after it
+  engine::NearestIndex by_key(key_space, store, n);
+  struct Reach {
+    const spaces::Space* space;
+    const engine::TreeStore* store;
+    const double* q;
+  };
+  auto accept = [](const void* context, engine::VertexId id) {
+    const auto* r = static_cast<const Reach*>(context);
+    return r->space->reachableInTime(r->store->state(id), r->q);
+  };
+  std::vector<double> row(static_cast<std::size_t>(n + key)), q(static_cast<std::size_t>(n));
+  int none = 0, some = 0;
+  for (int i = 0; i < 3000; ++i) {
+    space.sampleUniform(rng, row.data());
+    row[3] *= 0.5;  // vertices early in time, queries all over it: both outcomes occur
+    row[4] = row[0] + row[2];  // a key that is not a coordinate of the state
+    row[5] = row[1] - row[2];
+    store.add(row.data(), i ? 0 : engine::kNoVertex);
+    by_state.update();
+    by_key.update();
+    if ((i + 1) % 250 != 0) continue;
+    for (int k = 0; k < 60; ++k) {
+      space.sampleUniform(rng, q.data());
+      const double q_key[] = {q[0] + q[2], q[1] - q[2]};
+      const Reach reach{&space, &store, q.data()};
+      const engine::VertexFilter filter{accept, &reach};
+      for (const bool keyed : {false, true}) {
+        engine::VertexId want = engine::kNoVertex;
+        double want_d = std::numeric_limits<double>::infinity();
+        for (std::size_t v = 0; v < store.size(); ++v) {
+          const double* s = store.state(static_cast<engine::VertexId>(v));
+          if (!space.reachableInTime(s, q.data())) continue;
+          const double d = keyed ? key_space.distance(q_key, s + n) : space.distance(q.data(), s);
+          if (d < want_d) {
+            want_d = d;
+            want = static_cast<engine::VertexId>(v);
+          }
+        }
+        double got_d = 0.0;
+        const engine::VertexId got =
+            keyed ? by_key.nearest(q_key, filter, &got_d) : by_state.nearest(q.data(), filter, &got_d);
+        ASSERT_EQ(got, want) << "after " << i + 1 << " vertices, keyed " << keyed;
+        ASSERT_EQ(got_d, want_d);
+        (want == engine::kNoVertex ? none : some) += 1;
+      }
+    }
+  }
+  EXPECT_GT(by_state.sealedCount(), 0u);
+  EXPECT_GT(none, 0);  // samples no vertex reaches (in the past, or too far too soon)
+  EXPECT_GT(some, none / 4);
+}
+
+namespace {
+
+// A wall across x = 2 with two gaps, north (y in (1, 2)) and south (y in (-2, -1)); a sphere of
+// radius 0.45 parked in the north gap for the whole [0, 20] s (it creeps 0.01 along x).
+std::shared_ptr<collision::World> twoGapWorld() {
+  auto world = std::make_shared<collision::World>();
+  auto wall = [&](const char* name, double y_lo, double y_hi) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(2.0, 0.5 * (y_lo + y_hi), 0.0);
+    world->add(name, collision::Shape::box(Eigen::Vector3d(0.4, y_hi - y_lo, 2.0)), pose);
+  };
+  wall("middle", -1.0, 1.0);
+  wall("north", 2.0, 5.0);
+  wall("south", -5.0, -2.0);
+  collision::MovingObstacle parked;
+  parked.name = "Parked";
+  parked.model = sphere(0.45);
+  parked.start = {2.0, 1.5, 0};
+  parked.goal = {2.01, 1.5, 0};
+  parked.time_start = 0;
+  parked.time_goal = 20;
+  world->addMoving(parked);
+  return world;
+}
+
+engine::Problem twoGapProblem() {
+  engine::Problem p = crossingProblem();
+  p.name = "two-gaps-in-time";
+  p.world = twoGapWorld();
+  return p;
+}
+
+}  // namespace
+
+// The child's first path goes through the north gap, which the parked sphere blocks at every
+// time: no timing of it works, and the time section must take the other branch of the child's
+// tree (the south gap). Trees built by hand, so the first path is the blocked one.
+TEST(TimeSection, AbandonsARouteBlockedForTheWholeIntervalForAnotherBranch) {
+  const engine::Problem p = twoGapProblem();
+  const std::vector<std::shared_ptr<const collision::RobotModel>> models{sphere(0.2)};
+  auto checker = [&](bool timed) {
+    return std::make_shared<const collision::ValidityChecker>(sphereSpace(timed), p.world,
+                                                              std::vector<collision::RobotPlacement>{{models[0], 0}});
+  };
+  auto root_motion = std::make_shared<collision::MotionValidator>(checker(true), 0.01);
+  auto child_motion = std::make_shared<collision::MotionValidator>(checker(false), 0.01);
+  engine::NodeSetup child_setup;
+  child_setup.motion = child_motion;
+  child_setup.start = {0, 0, 0};
+  child_setup.goal = std::make_shared<engine::BallGoal>(child_motion->checker().space(), std::vector<double>{4, 0, 0}, 0.05);
+  child_setup.stop_when_solved = false;
+  engine::NodePlanner child(child_setup);
+  collision::CollisionContext ctx;
+  bool reached = false;
+  // The north route first (the published path), then the south one: two branches of the tree.
+  child.addChain(0, {{1.2, 1.5, 0}, {2.8, 1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  child.addChain(0, {{1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  ASSERT_EQ(child.publishedPaths(), 1u);
+  ASSERT_GT(child.solution()->states[1][1], 1.0);  // the first path is the north one
+
+  auto root_setup = [&] {
+    engine::NodeSetup s;
+    s.motion = root_motion;
+    s.start = p.start;
+    s.goal = std::make_shared<engine::ProblemGoal>(p);
+    return s;
+  };
+  {  // the published path alone: every timing meets the parked sphere
+    engine::NodePlanner root(root_setup());
+    EXPECT_FALSE((engine::detail::TimeSectionSearch{{p.tree, 0, root, child, ctx, nullptr}, child.solution()}.run()));
+  }
+  engine::NodePlanner root(root_setup());
+  engine::detail::ChildBranches branches(p.tree, 0, root.setup(), child, fibtree::testing::testSeed(11));
+  branches.fresh_trees = false;  // the hand-built tree's branches only
+  bool solved = false;
+  for (int k = 0; k < 16 && !solved; ++k) {
+    const auto branch = branches.next(ctx, nullptr);
+    ASSERT_TRUE(branch);
+    solved = engine::detail::TimeSectionSearch{{p.tree, 0, root, child, ctx, nullptr}, branch.get()}.run();
+  }
+  EXPECT_EQ(branches.goalVertices(), 2u);
+  ASSERT_TRUE(solved);
+  const std::vector<std::vector<double>> path = root.path();
+  const engine::PathCheck check = engine::checkPath(p, path);
+  EXPECT_TRUE(check.valid) << check.reason;
+  bool south = false;
+  for (const auto& q : path) south = south || q[1] < -1.0;
+  EXPECT_TRUE(south);
+}
+
+// The built-in PathVelocity scenario at one thread, a fixed seed, a vertex budget (not the
+// clock): it solves and its path passes the independent check (time, speed, moving arms, TCP band).
+TEST(PathVelocityDecomposition, SolvesAndChecks) {
+  const engine::Problem p = scenarios::loadFile(scenarios::resolve("path-velocity-decomposition"));
+  engine::PlannerSettings settings;
+  settings.seed = fibtree::testing::testSeed(1);
+  settings.threads = 1;
+  settings.time_limit_s = 600;
+  settings.max_vertices = 400000;
+  const engine::Result r = engine::solve(p, settings);
+  ASSERT_EQ(r.status, engine::Status::Exact) << r.message;
+  const engine::PathCheck check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << check.reason;
 }

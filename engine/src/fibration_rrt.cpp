@@ -268,7 +268,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     }
     // Timed nodes extend forwards in time within the speed limit (spec A.7.6).
-    if (node.space.isTimed()) setup.steering = std::make_shared<TimedSteering>(setup.steering, motion, setup.range);
+    if (node.space.isTimed()) {
+      setup.steering = std::make_shared<TimedSteering>(setup.steering, motion, setup.range);
+      setup.timed_nearest = settings.timed_nearest && !settings.paper_defaults;
+    }
     // An arm's path shortcut by straight joint segments would leave its task space.
     if (std::dynamic_pointer_cast<const TaskSteering>(setup.steering)) setup.shortcut_published = false;
     if (i == 0) root_setup = setup;
@@ -367,21 +370,21 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     // A node over task-space arms (not itself partial) has no generic section search: its
     // straight segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
-    // Outside the paper's mode it runs the arm section search instead (arm_section.hpp).
+    // Outside the paper's mode it runs the arm section search instead (arm_section.hpp). A time
+    // fiber times each path its child publishes, the first included (timeAlternatives).
     const bool over_arms = tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering;
-    if (over_arms) {
+    const bool time_fiber = hasTimeFiber(tree, id);
+    if (over_arms && !time_fiber) {
       if (!started[id].exchange(true) && armSections(id)) runArmSections(id, rng, ctx);
       return;
     }
-    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id)) {
+    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !over_arms && !time_fiber) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
       const bool reached = tree.kindBelow(id) == FibrationKind::Partial
                                ? PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run()
-                           : hasTimeFiber(tree, id)
-                               ? TimeSectionSearch{tree, id, planner_of(id), *children[0], ctx, &stop}.run()
                                : SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
@@ -391,17 +394,54 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   // included): a base path that cannot be timed around the moving obstacles is common, and
   // timing another one is cheap next to sampling the time fiber.
   std::vector<std::atomic<std::size_t>> timed_paths(n);
-  for (auto& t : timed_paths) t.store(1);
+  for (auto& t : timed_paths) t.store(0);
+  std::vector<std::unique_ptr<ChildBranches>> branches(n);
+  // Vertices the branch sections added, held to at most the node's own iterations: a blocked
+  // route costs a section thousands of wait states, and the node's RRT must keep its share.
+  std::vector<std::atomic<std::uint64_t>> branch_vertices(n);
+  std::vector<std::atomic<bool>> branch_busy(n);
+  for (int i = 0; i < n; ++i) {
+    branch_vertices[i].store(0);
+    branch_busy[i].store(false);
+    if (hasTimeFiber(tree, i) && !settings.paper_defaults && settings.time_branches)
+      branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[tree.node(i).children[0]],
+                                                    spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x7b));
+  }
   auto timeAlternatives = [&](int id, collision::CollisionContext& ctx) {
     if (!resolved.section_search || !hasTimeFiber(tree, id) || planner_of(id).solved()) return;
     const NodePlanner& child = *planners[tree.node(id).children[0]];
-    for (std::size_t k = timed_paths[id].load(); k < child.publishedPaths(); k = timed_paths[id].load())
-      if (timed_paths[id].compare_exchange_strong(k, k + 1) &&
-          TimeSectionSearch{tree, id, planner_of(id), child, ctx, &stop, child.publishedPath(k)}.run())
-        return;
+    for (std::size_t k = timed_paths[id].load(); k < child.publishedPaths(); k = timed_paths[id].load()) {
+      if (!timed_paths[id].compare_exchange_strong(k, k + 1)) continue;
+      const std::size_t before = planner_of(id).vertices();
+      const auto started_at = Clock::now();
+      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, child.publishedPath(k)}.run();
+      if (trace)
+        trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+      if (reached) return;
+    }
+    // Then a path through another branch of the child's tree, while the vertices such sections
+    // added stay within the node's own iterations.
+    NodePlanner& planner = planner_of(id);
+    if (!branches[id] || branch_vertices[id].load() > planner.iterations() || branch_busy[id].exchange(true)) return;
+    std::uint64_t fresh_iterations = 0;
+    const auto branch = branches[id]->next(ctx, &stop, &fresh_iterations);
+    branch_vertices[id].fetch_add(fresh_iterations);
+    if (branch) {
+      const std::size_t before = planner.vertices();
+      const auto started_at = Clock::now();
+      const bool reached = TimeSectionSearch{{tree, id, planner, child, ctx, &stop}, branch.get()}.run();
+      branch_vertices[id].fetch_add(planner.vertices() - before);
+      if (trace)
+        trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+    }
+    branch_busy[id].store(false, std::memory_order_release);
   };
   if (settings.deterministic) {
-    runRounds(sched, planners, settings, stop, workers, sizer, sectionSearch, noteSolved, trace.get());
+    auto sections = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
+      sectionSearch(id, rng, ctx);
+      timeAlternatives(id, ctx);  // serial in the round: the child's published paths are the merges'
+    };
+    runRounds(sched, planners, settings, stop, workers, sizer, sections, noteSolved, trace.get());
   } else sched.run(settings.threads, settings.seed, stop, [&](int id, std::uint64_t quantum, int worker) {
     WorkerState& w = workers[static_cast<std::size_t>(worker)];
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));

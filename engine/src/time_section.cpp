@@ -1,5 +1,7 @@
 #include "time_section.hpp"
 
+#include "fibtree/engine/shortcut.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -28,11 +30,58 @@ void setTimes(const spaces::Space& space, double t, double* q) {
     if (const int axis = space.timeAxis(g); axis >= 0) q[axis] = t;
 }
 
+// Whether the TCPs of `q` (a state of `node`) lie in the boxes of its task-space children,
+// widened by `tolerance`: states the section adds must keep the task band (checkPath tests it
+// at every state), though the segments between them may leave it, as shortcut segments do.
+bool tcpsInBoxes(const FibrationTree& tree, int node, const double* q, double tolerance) {
+  std::vector<double> tcp;
+  for (int c : tree.node(node).children) {
+    if (!tree.partialMap(c)) continue;
+    const spaces::Space& box = tree.node(c).space;
+    tcp.resize(static_cast<std::size_t>(box.storageSize()));
+    if (!tree.project(c, q, tcp.data())) return false;
+    for (int k = 0; k < box.storageSize(); ++k)
+      if (!(tcp[static_cast<std::size_t>(k)] >= box.lowerBound(k) - tolerance &&
+            tcp[static_cast<std::size_t>(k)] <= box.upperBound(k) + tolerance))
+        return false;
+  }
+  return true;
+}
+
+// Moves `q`, the point at fraction f between the states a and b of `node`, onto the boxes of
+// its task-space children: each TCP is aimed at the point at f between the TCPs of a and b
+// (clamped into its box) and lifted from q (the local IK solution first). False when a lift fails
+// or lands farther than `max_move` from q, which then keeps its value.
+bool ontoTaskBoxes(const FibrationTree& tree, int node, const double* a, const double* b, double f, double* q,
+                   spaces::Rng& rng, double max_move) {
+  const spaces::Space& space = tree.node(node).space;
+  std::vector<double> moved(q, q + space.storageSize()), tcp_a, tcp_b;
+  for (int c : tree.node(node).children) {
+    const PartialMap* map = tree.partialMap(c);
+    if (!map) continue;
+    const spaces::Space& box = tree.node(c).space;
+    const auto size = static_cast<std::size_t>(box.storageSize());
+    tcp_a.resize(size);
+    tcp_b.resize(size);
+    if (!map->project(a, tcp_a.data()) || !map->project(b, tcp_b.data())) return false;
+    for (std::size_t k = 0; k < size; ++k)
+      tcp_a[k] = std::clamp(tcp_a[k] + f * (tcp_b[k] - tcp_a[k]), box.lowerBound(static_cast<int>(k)),
+                            box.upperBound(static_cast<int>(k)));
+    if (!map->liftNear(tcp_a.data(), rng, moved.data())) return false;
+  }
+  if (space.distance(moved.data(), q) > max_move) return false;
+  std::copy(moved.begin(), moved.end(), q);
+  return true;
+}
+
 double timeOf(const spaces::Space& space, const double* q) {
   for (int g = 0; g < space.groupCount(); ++g)
     if (const int axis = space.timeAxis(g); axis >= 0) return q[axis];
   return 0.0;
 }
+
+// How far a cut point's TCP may leave its box: the task steering's own tolerance.
+constexpr double kTcpTolerance = 0.005;
 
 }  // namespace
 
@@ -56,26 +105,51 @@ bool TimeSectionSearch::run() {
   // Long segments are cut so that the robot can stop and wait part of the way along.
   const spaces::Space& base_space = child.space();
   std::vector<double> cut(static_cast<std::size_t>(base_space.storageSize()));
+  spaces::Rng lift_rng(0x1f7);  // IK restarts (fixed: the waypoints are a function of the path)
+  std::vector<double> previous = base->states.front();  // the last waypoint kept (child state)
+  bool ends_at_child_goal = false;  // the last waypoint is the child path's end
   for (std::size_t k = 1; k < base->states.size(); ++k) {
     const double* a = base->states[k - 1].data();
     const double* b = base->states[k].data();
     const int pieces = std::max(1, static_cast<int>(std::ceil(base_space.distance(a, b) / settings.max_piece)));
     for (int j = 1; j <= pieces; ++j) {
-      base_space.interpolate(a, b, static_cast<double>(j) / pieces, cut.data());
+      const double f = static_cast<double>(j) / pieces;
+      base_space.interpolate(a, b, f, cut.data());
+      // A cut point (or a point a shortcut of the child's path put on one of its segments) off
+      // the task band is moved onto it by IK, and kept if the static world allows the way there
+      // and on to the segment's end; else the robot passes it without stopping.
+      if (!tcpsInBoxes(tree, child_id, cut.data(), kTcpTolerance) &&
+          !(ontoTaskBoxes(tree, child_id, a, b, f, cut.data(), lift_rng, settings.max_pull) &&
+            tcpsInBoxes(tree, child_id, cut.data(), kTcpTolerance) &&
+            child.motion().checkMotion(previous.data(), cut.data(), ctx) &&
+            child.motion().checkMotion(cut.data(), b, ctx))) {
+        continue;
+      }
+      previous = cut;
+      ends_at_child_goal = k + 1 == base->states.size() && j == pieces;
       std::vector<double> q = planner.setup().start;
       tree.insert(child_id, cut.data(), q.data());
       waypoints.push_back(std::move(q));
     }
   }
   spaces::Rng goal_rng(0x7173);
-  std::vector<double> goal(n);
+  std::vector<double> goal(n), target(n);
   std::vector<double> goal_times;  // the region's times, tried in order for the last segment
   for (int k = 0; k < settings.goal_time_tries; ++k) {
     planner.setup().goal->sampleGoal(goal_rng, goal.data());
     goal_times.push_back(timeOf(space, goal.data()));
   }
   std::sort(goal_times.begin(), goal_times.end());
-  waypoints.push_back(goal);
+  // The child's end is in the node's goal region at a goal time (its TCP at the target): the
+  // search ends there. Else it goes on to a goal state (an IK solution of the target).
+  bool end_in_goal = false;
+  if (ends_at_child_goal && !waypoints.empty()) {
+    target = waypoints.back();
+    setTimes(space, goal_times.back(), target.data());
+    end_in_goal = planner.setup().goal->satisfied(target.data());
+  }
+  if (!end_in_goal) waypoints.push_back(goal);
+  if (waypoints.empty()) return false;
 
   // Depth-first search over (next waypoint, time): moving on at full speed first, else waiting
   // `wait` seconds in place; (waypoint, wait slot) pairs are visited once, so the search ends.
@@ -85,7 +159,6 @@ bool TimeSectionSearch::run() {
   };
   std::vector<Open> open{{0, 0}};
   std::set<std::pair<std::size_t, long>> seen;
-  std::vector<double> target(n);
   while (!open.empty()) {
     if (stop && stop->stopRequested()) return false;
     const Open o = open.back();
@@ -126,6 +199,68 @@ bool TimeSectionSearch::run() {
     }
   }
   return planner.solved();
+}
+
+ChildBranches::ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
+                             std::uint64_t seed, std::size_t scan_per_call)
+    : tree_(tree), node_(node), goal_(node_setup.goal), lifted_(node_setup.start), child_(child), rng_(seed),
+      scan_per_call_(scan_per_call) {
+  const spaces::Space& space = tree.node(node).space;
+  std::vector<double> sample(lifted_.size());
+  spaces::Rng goal_rng(0x7173);
+  for (int k = 0; k < 16; ++k) {
+    goal_->sampleGoal(goal_rng, sample.data());
+    goal_time_ = std::max(goal_time_, timeOf(space, sample.data()));
+  }
+}
+
+std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
+                                                  std::uint64_t* work) {
+  if (fresh_trees && calls_++ % 2 == 1) {
+    NodeSetup setup = child_.setup();
+    setup.budget = nullptr;  // a bounded, short-lived tree
+    setup.max_vertices = fresh_vertices;
+    setup.stop_when_solved = true;
+    setup.publish_alternatives = false;
+    setup.shortcut_published = true;
+    setup.shortcut_seed = rng_.next();
+    NodePlanner fresh(std::move(setup));
+    scheduler::StopToken local(stop);  // a full fresh tree stops itself only
+    spaces::Rng rng(rng_.next());
+    ExtendScratch scratch;
+    scratch.fit(child_.space().storageSize(), child_.space().storageSize());
+    while (!fresh.solved() && !local.stopRequested()) fresh.expand(256, rng, ctx, scratch, local);
+    if (work) *work += fresh.iterations();
+    if (fresh.solved()) return std::make_unique<PathSnapshot>(*fresh.solution());
+    if (stop && stop->stopRequested()) return nullptr;
+  }
+  const TreeStore& store = child_.store();
+  const std::size_t size = store.size(), end = std::min(size, scanned_ + scan_per_call_);
+  const int child_id = tree_.node(node_).children[0];
+  for (; scanned_ < end; ++scanned_) {
+    tree_.insert(child_id, store.state(static_cast<VertexId>(scanned_)), lifted_.data());
+    setTimes(tree_.node(node_).space, goal_time_, lifted_.data());
+    if (goal_->satisfied(lifted_.data())) goal_vertices_.push_back(static_cast<VertexId>(scanned_));
+  }
+  if (goal_vertices_.empty()) return nullptr;
+  const auto n = static_cast<std::size_t>(child_.space().storageSize());
+  auto path = std::make_unique<PathSnapshot>();
+  for (VertexId v = goal_vertices_[rng_.below(goal_vertices_.size())]; v != kNoVertex; v = store.parent(v))
+    path->states.emplace_back(store.state(v), store.state(v) + n);
+  std::reverse(path->states.begin(), path->states.end());
+  if (path->states.size() > 2) {
+    ShortcutSettings shortcut;  // as published paths (node_planner.cpp): bounded by attempts
+    shortcut.time_limit_s = 1e9;
+    shortcut.max_failures = 60;
+    shortcut.max_attempts = 600;
+    shortcut.seed = rng_.next();
+    path->states = shortcutPath(child_.motion(), std::move(path->states), shortcut, stop).path;
+  }
+  path->cumulative.push_back(0.0);
+  for (std::size_t i = 1; i < path->states.size(); ++i)
+    path->cumulative.push_back(path->cumulative.back() +
+                               child_.space().distance(path->states[i - 1].data(), path->states[i].data()));
+  return path;
 }
 
 TimedSteering::TimedSteering(std::shared_ptr<const Steering> inner, std::shared_ptr<const collision::MotionValidator> motion,

@@ -9,6 +9,7 @@
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/engine/fibration_tree.hpp"
 #include "node_planner.hpp"
+#include "section_inputs.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -17,26 +18,59 @@ struct TimeSectionSettings {
   double wait = 0.5;      ///< the spec's wait step
   int goal_time_tries = 8; ///< goal times sampled for the last segment
   double max_piece = 0.25; ///< base path segments are cut into pieces no longer than this (base metric)
+  double max_pull = 0.5;   ///< how far IK may move a cut point onto the task band (base metric)
 };
 
 /// The section search of a node whose fiber is its time coordinate: the child's solution path
 /// (configurations) is timed at full speed from the node's start; a segment that collides at its
-/// time is retried after waiting in place for `wait` seconds, until the time runs out. The last
-/// segment goes to the goal's configuration at a goal time (the region's samples), no earlier than
-/// full speed allows. Every valid state it reaches stays in the node's tree.
-struct TimeSectionSearch {
-  const FibrationTree& tree;
-  int node;
-  NodePlanner& planner;
-  const NodePlanner& child;
-  collision::CollisionContext& ctx;
-  const scheduler::StopToken* stop = nullptr;
+/// time is retried after waiting in place for `wait` seconds, until the time runs out. Waypoints
+/// keep the TCPs of task-space children in their boxes (moved there by IK, else passed without
+/// stopping). The last waypoint is the path's end when it lifts into the goal region, else the
+/// goal's configuration, reached at a goal time (the region's samples), no earlier than full
+/// speed allows. Every valid state it reaches stays in the node's tree.
+struct TimeSectionSearch : SectionInputs {
   /// The base path to follow; null: the child's first solution.
   const PathSnapshot* path = nullptr;
   TimeSectionSettings settings = {};
 
   /// True when the node's goal was reached (the node is then solved).
   bool run();
+};
+
+/// Paths of a node's child through other branches of its tree (the routes its first path and
+/// alternatives do not take; a route a moving obstacle blocks for the whole time is abandoned
+/// this way): each call picks a vertex of the child's tree whose lift is in the node's goal
+/// region at the region's latest time (for PathVelocity: a TCP within 0.5 of the target, where
+/// the child aims at 0.1, so both routes round the pillar have such vertices) uniformly among
+/// those found so far, and returns the child's tree path to it, shortcut as published paths
+/// are. Scans at most `scan_per_call` new vertices per call. Threading: one caller at a time
+/// (the child may grow meanwhile).
+class ChildBranches {
+ public:
+  ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
+                std::uint64_t seed, std::size_t scan_per_call = 20000);
+  /// Null while no vertex of the child's tree lifts into the goal region. Every other call
+  /// instead grows a fresh tree of the child (its setup, a new seed, at most `fresh_vertices`)
+  /// until it solves and returns its path: one tree reaches its goal region by one route, and
+  /// an independent one may take another. Adds the fresh tree's iterations to `work`.
+  std::unique_ptr<PathSnapshot> next(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
+                                     std::uint64_t* work = nullptr);
+  std::size_t goalVertices() const { return goal_vertices_.size(); }
+  std::size_t fresh_vertices = 100000;  ///< bound on each fresh tree
+  bool fresh_trees = true;              ///< off: tree paths of the child's own tree only
+
+ private:
+  const FibrationTree& tree_;
+  int node_;
+  std::shared_ptr<const GoalRegion> goal_;
+  std::vector<double> lifted_;  ///< the node's start, the child's coordinates written into it
+  double goal_time_ = 0.0;       ///< the latest goal time sampled
+  const NodePlanner& child_;
+  spaces::Rng rng_;
+  std::size_t scan_per_call_;
+  std::size_t scanned_ = 0;
+  std::vector<VertexId> goal_vertices_;
+  std::uint64_t calls_ = 0;
 };
 
 /// True when `node`'s only fiber axis is a time coordinate (a Projection_TimeBased edge below it).

@@ -156,6 +156,16 @@ struct PlannerSettings {
   /// Once the chain runs, solved children of the root also hand every other quantum to it (they
   /// keep growing with the other half, which restriction sampling's completeness needs).
   bool fallback_shares_children = true;
+
+  // Path-velocity decomposition (issue 11, time; docs/DESIGN.md "Time").
+  /// Timed nodes find nearest neighbours only among vertices from which the sample is reachable
+  /// forwards in time within the speed limit (spec A.7.6); off: by the node's metric alone, the
+  /// sample's time then raised into reach. Not in the paper's mode.
+  bool timed_nearest = true;
+  /// A time fiber's section search also follows paths through other branches of its child's
+  /// tree (to goal vertices drawn uniformly), not only the paths the child publishes. Not in the
+  /// paper's mode.
+  bool time_branches = true;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
