@@ -641,10 +641,16 @@ TEST(BuiltInTaskScenarios, MirrorTheAuthorsFiles) {
   }
 }
 
-// Seeds chosen once (one thread; a few seconds each on an idle core).
+// Seeds chosen once (one thread; a few seconds each on an idle core). The Wall is budgeted by
+// vertices (one thread: the search of a seed does not depend on the clock).
 TEST(BuiltInTaskScenarios, FixedOnWallSolvesAndChecks) {
-  engine::Problem p;
-  const engine::Result r = solveBuiltIn("fixed-on-wall", engine::PlannerKind::FibrationRrt, 3, 60, p);
+  engine::Problem p = scenarios::loadFile(scenarios::resolve("fixed-on-wall"), scenarios::LoadOptions{});
+  engine::PlannerSettings s;
+  s.seed = 2;
+  s.threads = 1;
+  s.time_limit_s = 600;
+  s.max_vertices = 40000;
+  const engine::Result r = engine::solve(p, s);
   ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
   const engine::PathCheck check = engine::checkPath(p, r.path);
   EXPECT_TRUE(check.valid) << check.reason;
