@@ -2,6 +2,8 @@
 // not only after a fixed count of root iterations that slow scenarios reach late or never.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include "fibtree/engine/path_check.hpp"
@@ -53,10 +55,12 @@ TEST(FallbackStall, AStalledRootStartsTheChainWithinABudgetThePapersModeAndTheIt
 }
 
 // A root that keeps gaining never counts as stalled: with a patience larger than the root's whole
-// search, the run is the run without the trigger, bit for bit at one thread.
+// search, the run is the run without the trigger, bit for bit at one thread. The iteration-count
+// trigger is out of reach here, so that only the stall trigger could start the chain.
 TEST(FallbackStall, ARootThatSolvesBeforeItsPatienceRunsAsWithoutTheTrigger) {
   const engine::Problem problem = scenario("multi-disks-decomposition");
   engine::PlannerSettings s = oneThread(1);
+  s.fallback_after_iterations = std::numeric_limits<std::uint64_t>::max();
   s.fallback_stall_iterations = 0;
   const engine::Result off = engine::solve(problem, s);
   ASSERT_TRUE(off.solved());
