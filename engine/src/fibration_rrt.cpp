@@ -384,7 +384,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
       const bool reached = tree.kindBelow(id) == FibrationKind::Partial
-                               ? PartialSectionSearch{tree, id, planner_of(id), *children[0], rng, ctx, &stop}.run()
+                               ? PartialSectionSearch{{tree, id, planner_of(id), *children[0], ctx, &stop}, rng}.run()
                                : SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());

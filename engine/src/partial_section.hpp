@@ -6,6 +6,7 @@
 #include "fibtree/engine/fibration_tree.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "node_planner.hpp"
+#include "section_inputs.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -18,14 +19,8 @@ struct PartialSectionSettings {
   double waypoint_spacing = 0.05;      ///< the child's path is followed in steps of at most this (child metric)
 };
 
-struct PartialSectionSearch {
-  const FibrationTree& tree;
-  int node;
-  NodePlanner& planner;
-  const NodePlanner& child;
-  spaces::Rng& rng;
-  collision::CollisionContext& ctx;
-  const scheduler::StopToken* stop = nullptr;
+struct PartialSectionSearch : SectionInputs {
+  spaces::Rng& rng;  ///< for the lifts (IK restarts) and goal samples
   PartialSectionSettings settings = {};
 
   /// Runs once when the node starts; true when it reached the node's goal. Every state it

@@ -1,7 +1,8 @@
 #pragma once
 // Internal: what a section search of a node works on: the tree, the node and its planner (whose
 // tree the section's states join), the child whose path it follows, a collision context and the
-// solve's stop token. Shared by the section searches (time_section.hpp so far).
+// solve's stop token. Shared by the section searches that follow one child (time_section.hpp,
+// partial_section.hpp).
 // Threading: a section search runs on one thread, with its own context.
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/engine/fibration_tree.hpp"
