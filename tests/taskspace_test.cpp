@@ -607,15 +607,22 @@ void expectTcpsInBoxes(const engine::Problem& p, const std::vector<std::vector<d
   }
 }
 
-engine::Result solveBuiltIn(const std::string& name, engine::PlannerKind planner, std::uint64_t seed, double limit,
-                            engine::Problem& problem) {
-  problem = scenarios::loadFile(scenarios::resolve(name), scenarios::LoadOptions{});
+// Fibration-RRT at one thread on built-in `name`: solved within `max_vertices` per tree (0: no
+// bound) and `limit` seconds, with a path that re-checks and keeps every TCP in its box.
+void expectSolvesAndChecks(const std::string& name, std::uint64_t seed, std::size_t max_vertices, double limit) {
+  const engine::Problem p = scenarios::loadFile(scenarios::resolve(name), scenarios::LoadOptions{});
   engine::PlannerSettings s;
-  s.planner = planner;
   s.seed = seed;
   s.threads = 1;
   s.time_limit_s = limit;
-  return engine::solve(problem, s);
+  if (max_vertices) s.max_vertices = max_vertices;
+  const engine::Result r = engine::solve(p, s);
+  ASSERT_TRUE(r.solved()) << name << ": " << engine::toString(r.status) << " " << r.message;
+  const engine::PathCheck check = engine::checkPath(p, r.path);
+  EXPECT_TRUE(check.valid) << name << ": " << check.reason;
+  expectTcpsInBoxes(p, r.path);
+  std::printf("%s: %.2f s, %zu vertices, %zu states\n", name.c_str(), r.time_s, static_cast<std::size_t>(r.vertices),
+              r.path.size());
 }
 
 }  // namespace
@@ -641,48 +648,14 @@ TEST(BuiltInTaskScenarios, MirrorTheAuthorsFiles) {
   }
 }
 
-// Seeds chosen once (one thread; a few seconds each on an idle core). The Wall is budgeted by
-// vertices (one thread: the search of a seed does not depend on the clock).
-TEST(BuiltInTaskScenarios, FixedOnWallSolvesAndChecks) {
-  engine::Problem p = scenarios::loadFile(scenarios::resolve("fixed-on-wall"), scenarios::LoadOptions{});
-  engine::PlannerSettings s;
-  s.seed = 2;
-  s.threads = 1;
-  s.time_limit_s = 600;
-  s.max_vertices = 40000;
-  const engine::Result r = engine::solve(p, s);
-  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
-  const engine::PathCheck check = engine::checkPath(p, r.path);
-  EXPECT_TRUE(check.valid) << check.reason;
-  expectTcpsInBoxes(p, r.path);
-  std::printf("fixed-on-wall: %.2f s, %zu states\n", r.time_s, r.path.size());
-}
+// Seeds chosen once (one thread; a few seconds each on an idle core). The Wall and the maze are
+// budgeted by vertices (one thread: the search of a seed does not depend on the clock); the maze's
+// partial section search solves it with about 3,000.
+TEST(BuiltInTaskScenarios, FixedOnWallSolvesAndChecks) { expectSolvesAndChecks("fixed-on-wall", 2, 40000, 600); }
 
-// Budgeted by vertices, not by the clock (the partial section search solves it with about 3,000).
-TEST(BuiltInTaskScenarios, VerticalMazeSolvesAndChecks) {
-  engine::Problem p = scenarios::loadFile(scenarios::resolve("vertical-maze"), scenarios::LoadOptions{});
-  engine::PlannerSettings s;
-  s.seed = 1;
-  s.threads = 1;
-  s.time_limit_s = 600;
-  s.max_vertices = 20000;
-  const engine::Result r = engine::solve(p, s);
-  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
-  const engine::PathCheck check = engine::checkPath(p, r.path);
-  EXPECT_TRUE(check.valid) << check.reason;
-  expectTcpsInBoxes(p, r.path);
-  std::printf("vertical-maze: %.2f s, %zu vertices, %zu states\n", r.time_s, static_cast<std::size_t>(r.vertices), r.path.size());
-}
+TEST(BuiltInTaskScenarios, VerticalMazeSolvesAndChecks) { expectSolvesAndChecks("vertical-maze", 1, 20000, 600); }
 
-TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecks) {
-  engine::Problem p;
-  const engine::Result r = solveBuiltIn("mobile-manipulators", engine::PlannerKind::FibrationRrt, 3, 60, p);
-  ASSERT_TRUE(r.solved()) << engine::toString(r.status) << " " << r.message;
-  const engine::PathCheck check = engine::checkPath(p, r.path);
-  EXPECT_TRUE(check.valid) << check.reason;
-  expectTcpsInBoxes(p, r.path);
-  std::printf("mobile-manipulators: %.2f s, %zu states\n", r.time_s, r.path.size());
-}
+TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecks) { expectSolvesAndChecks("mobile-manipulators", 3, 0, 60); }
 
 TEST(TaskRrt, SolvesAnArmAtAWallAndThePathChecks) {
   const WallProblem w = wallProblem(true);
