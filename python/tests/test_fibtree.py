@@ -69,7 +69,10 @@ def test_solve_returns_a_path_that_checks(three_disks):
     # Every vertex is in a tree node or in a node of the prioritized fallback chain (if it ran).
     assert sum(n.vertices for n in r.nodes) + sum(n.vertices for n in r.fallback_nodes) == r.vertices
     assert all(n.dimension > 0 for n in r.nodes)
-    assert r.nodes[0].first_solution_s >= 0
+    # The root solved it, or (free-running, 2 threads) the prioritized fallback chain over the
+    # same leaves did first: then the chain's top node (every robot) holds the solution.
+    solver = r.fallback_nodes[0] if r.solved_by_fallback else r.nodes[0]
+    assert solver.dimension == three_disks.dof and solver.first_solution_s >= 0, (r.solved_by_fallback, solver)
 
 
 def test_path_is_a_view_not_a_copy(three_disks):
