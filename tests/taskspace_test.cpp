@@ -314,15 +314,37 @@ TEST(PartialEdge, BadPartialEdgesAreRefused) {
   }
 }
 
+namespace {
+
+// The wall problem's arm with its task-space map, in an empty world (so that every edge can
+// arrive unless a joint limit stops it), with a checker and a motion validator over it.
+struct UnobstructedArm {
+  WallProblem wall;
+  std::shared_ptr<const engine::TaskSpaceMap> map;
+  std::shared_ptr<collision::ValidityChecker> checker;
+  std::shared_ptr<collision::MotionValidator> motion;
+};
+
+UnobstructedArm unobstructedArm() {
+  UnobstructedArm u{wallProblem(false), nullptr, nullptr, nullptr};
+  const engine::FibrationTree& tree = u.wall.problem.tree;
+  u.map = std::dynamic_pointer_cast<const engine::TaskSpaceMap>(tree.node(1).partial);
+  u.checker = std::make_shared<collision::ValidityChecker>(tree.node(0).space, std::make_shared<collision::World>(),
+                                                           std::vector<collision::RobotPlacement>{{u.wall.arm.model, 0}}, true);
+  u.motion = std::make_shared<collision::MotionValidator>(u.checker, 0.001);
+  return u;
+}
+
+}  // namespace
+
 TEST(PartialEdge, PropagationFollowsTheTcpLine) {
-  const WallProblem w = wallProblem(false);
+  const UnobstructedArm u = unobstructedArm();
+  const WallProblem& w = u.wall;
   const engine::FibrationTree& tree = w.problem.tree;
-  auto map = std::dynamic_pointer_cast<const engine::TaskSpaceMap>(tree.node(1).partial);
+  const auto& map = u.map;
   ASSERT_TRUE(map);
-  // Unobstructed: an empty world, so that every edge can arrive unless a joint limit stops it.
-  auto checker = std::make_shared<collision::ValidityChecker>(tree.node(0).space, std::make_shared<collision::World>(),
-                                                              std::vector<collision::RobotPlacement>{{w.arm.model, 0}}, true);
-  auto motion = std::make_shared<collision::MotionValidator>(checker, 0.001);
+  const auto& checker = u.checker;
+  const auto& motion = u.motion;
   const engine::detail::TaskSteering steering(map, tree.node(1).space, motion);
   spaces::Rng rng(fibtree::testing::testSeed(22));
   collision::CollisionContext ctx;
@@ -366,13 +388,12 @@ TEST(PartialEdge, PropagationFollowsTheTcpLine) {
 // arrives at the target's axis. Edges start at lifts with a joint near its limit (as the first
 // valid start lift of vertical-maze was).
 TEST(PartialEdge, SaturatedControllerPassesJointLimitsAndSteersTheToolAxis) {
-  const WallProblem w = wallProblem(false);
+  const UnobstructedArm u = unobstructedArm();
+  const WallProblem& w = u.wall;
   const engine::FibrationTree& tree = w.problem.tree;
-  auto map = std::dynamic_pointer_cast<const engine::TaskSpaceMap>(tree.node(1).partial);
+  const auto& map = u.map;
   ASSERT_TRUE(map);
-  auto checker = std::make_shared<collision::ValidityChecker>(tree.node(0).space, std::make_shared<collision::World>(),
-                                                              std::vector<collision::RobotPlacement>{{w.arm.model, 0}}, true);
-  auto motion = std::make_shared<collision::MotionValidator>(checker, 0.001);
+  const auto& motion = u.motion;
   engine::detail::PropagationSettings authors, steered;
   authors.saturate_limits = false;
   steered.steer_tool_axis = true;
