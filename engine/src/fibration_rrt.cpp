@@ -349,6 +349,11 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   // paths (alternatives) than at the last run.
   std::vector<std::atomic<std::size_t>> arm_paths_seen(n);
   for (auto& a : arm_paths_seen) a.store(0);
+  // A node over task-space arms (not itself partial; a time fiber's steering is set too, but its
+  // section search times its child's paths instead, see timeAlternatives).
+  auto overArms = [&](int id) {
+    return tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering && !hasTimeFiber(tree, id);
+  };
   auto armSections = [&](int id) {
     return resolved.section_search && !settings.paper_defaults && !tree.isLeaf(id) && !planner_of(id).solved();
   };
@@ -372,13 +377,11 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     // straight segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
     // Outside the paper's mode it runs the arm section search instead (arm_section.hpp). A time
     // fiber times each path its child publishes, the first included (timeAlternatives).
-    const bool over_arms = tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering;
-    const bool time_fiber = hasTimeFiber(tree, id);
-    if (over_arms && !time_fiber) {
+    if (overArms(id)) {
       if (!started[id].exchange(true) && armSections(id)) runArmSections(id, rng, ctx);
       return;
     }
-    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !over_arms && !time_fiber) {
+    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !hasTimeFiber(tree, id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
       const std::size_t before = planner_of(id).vertices();
@@ -447,8 +450,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     spaces::Rng rng(spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(id) + 1, quantum));
     sectionSearch(id, rng, w.ctx);
     timeAlternatives(id, w.ctx);
-    if (tree.kindBelow(id) != FibrationKind::Partial && planners[id]->setup().steering && armSections(id))
-      runArmSections(id, rng, w.ctx);
+    if (overArms(id) && armSections(id)) runArmSections(id, rng, w.ctx);
     NodePlanner& planner = planner_of(id);
     PrioritizedFallback* fallback = id == 0 ? fallbackFor(planner) : nullptr;
     const bool solved_child = id != 0 && settings.fallback_shares_children && tree.node(id).parent == 0 && planner.solved();
