@@ -15,9 +15,8 @@ namespace {
 
 using namespace fibtree;
 
-engine::Problem scenario(const std::string& name) {
-  return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
-}
+// A built-in scenario, found as `fibtree solve NAME` finds it.
+engine::Problem scenario(const std::string& name) { return scenarios::loadFile(scenarios::resolve(name)); }
 
 engine::PlannerSettings oneThread(std::uint64_t seed) {
   engine::PlannerSettings s;

@@ -19,9 +19,8 @@ namespace {
 
 using namespace fibtree;
 
-engine::Problem scenario(const std::string& name) {
-  return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
-}
+// A built-in scenario, found as `fibtree solve NAME` finds it.
+engine::Problem scenario(const std::string& name) { return scenarios::loadFile(scenarios::resolve(name)); }
 
 // The planners' own validator: grown robots (the safety margin) at the planners' resolution.
 collision::MotionValidator plannersValidator(const engine::Problem& problem, const engine::PlannerSettings& s) {

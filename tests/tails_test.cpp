@@ -22,9 +22,8 @@ namespace {
 
 using namespace fibtree;
 
-engine::Problem scenario(const std::string& name) {
-  return scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/" + name + ".yaml");
-}
+// A built-in scenario, found as `fibtree solve NAME` finds it.
+engine::Problem scenario(const std::string& name) { return scenarios::loadFile(scenarios::resolve(name)); }
 
 constexpr std::uint64_t kCubeSwapSeed = 3;
 
@@ -327,7 +326,7 @@ TEST(Defaults, SolveAndBenchUseTheSameSettingsAndSaySo) {
   ASSERT_EQ(defaults.exit_code, 0) << defaults.output;
   const auto default_rows = cli::readRuns((dir / "defaults" / "runs.csv").string());
   ASSERT_EQ(default_rows.size(), 1u);
-  const engine::Problem problem = scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/scenarios/data/disks-in-crossing.yaml");
+  const engine::Problem problem = scenario("disks-in-crossing");
   EXPECT_DOUBLE_EQ(default_rows[0].range, engine::defaults::kRangeShareOfExtent * problem.space.maxExtent());
   EXPECT_EQ(default_rows[0].goal_bias, engine::defaults::kGoalBias);
 
