@@ -132,6 +132,84 @@ TEST(Space, SO3DistanceIsTheRotationAngle) {
   EXPECT_EQ(space.dof(), 6);
 }
 
+// Every kind of space, plus spaces of cars (small and large turning radii, mixed with others).
+std::vector<NamedSpace> allSpacesWithCars() {
+  const double lo2[] = {-3, -1}, hi2[] = {5, 2};
+  std::vector<NamedSpace> spaces = allSpaces();
+  for (Metric m : {Metric::LInfinity, Metric::L2}) {
+    Space cars;
+    for (int r = 0; r < 4; ++r) cars.addReedsShepp(lo2, hi2, r % 2 ? 0.2 : 1.5, r);
+    spaces.push_back({"4 cars", cars.setMetric(m)});
+    Space mixed;
+    mixed.addReedsShepp(lo2, hi2, 0.5, 0).addReal(lo2, hi2, 1).addSO2(1).setMetric(m);
+    spaces.push_back({"car x SE2", mixed});
+  }
+  return spaces;
+}
+
+// A Geodesic solves its cars' curves once; its points and displacements must be the space's own,
+// bit for bit (motion checks and the path re-check use it, and a seed must keep its search).
+TEST(Space, GeodesicIsInterpolateBitForBit) {
+  const unsigned seed = fibtree::testing::testSeed();
+  Rng rng(seed);
+  for (const NamedSpace& named : allSpacesWithCars()) {
+    const Space& space = named.space;
+    const int n = space.storageSize();
+    std::vector<double> a(n), b(n), expected(n), got(n);
+    std::vector<double> dx(space.groupCount()), dg(space.groupCount());
+    fibtree::spaces::Geodesic geodesic;
+    for (int trial = 0; trial < 300; ++trial) {
+      space.sampleUniform(rng, a.data());
+      space.sampleUniformNear(rng, a.data(), rng.uniform(0.01, 3.0), b.data());
+      geodesic.reset(space, a.data(), b.data());
+      space.groupDisplacement(a.data(), b.data(), dx.data());
+      geodesic.groupDisplacement(dg.data());
+      ASSERT_EQ(dx, dg) << named.name << " seed " << seed;
+      for (double t : {0.0, 1.0, rng.uniform01(), rng.uniform01(), 0.5}) {
+        space.interpolate(a.data(), b.data(), t, expected.data());
+        geodesic.point(t, got.data());
+        ASSERT_EQ(expected, got) << named.name << " t " << t << " seed " << seed;
+      }
+    }
+  }
+  EXPECT_THROW(fibtree::spaces::Geodesic().point(0.5, nullptr), fibtree::spaces::SpaceError);
+}
+
+// distanceWithin is the nearest-neighbour scans' distance: it must equal distance() bit for bit
+// whenever that is within the bound, and exceed the bound otherwise. Cars (whose curves it skips
+// by their chord and turn) with a small and a large turning radius, mixed with other components.
+TEST(Space, DistanceWithinIsTheDistanceUpToTheBound) {
+  const unsigned seed = fibtree::testing::testSeed();
+  Rng rng(seed);
+  for (const NamedSpace& named : allSpacesWithCars()) {
+    const Space& space = named.space;
+    std::vector<double> a(space.storageSize()), b(space.storageSize());
+    int within = 0, beyond = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      space.sampleUniform(rng, a.data());
+      if (trial % 2)
+        space.sampleUniformNear(rng, a.data(), rng.uniform(0.01, 2.0), b.data());
+      else
+        space.sampleUniform(rng, b.data());
+      const double exact = space.distance(a.data(), b.data());
+      // Bounds below, at and above the distance, and the exact value itself (ties).
+      for (double bound : {exact * rng.uniform(0.0, 1.0), exact, exact * rng.uniform(1.0, 2.0), std::nextafter(exact, 0.0)}) {
+        const double d = space.distanceWithin(a.data(), b.data(), bound);
+        if (exact <= bound) {
+          ASSERT_EQ(d, exact) << named.name << " bound " << bound << " seed " << seed;
+          ++within;
+        } else {
+          ASSERT_GT(d, bound) << named.name << " exact " << exact << " seed " << seed;
+          ASSERT_LE(d, exact) << named.name << " seed " << seed;
+          ++beyond;
+        }
+      }
+    }
+    EXPECT_GT(within, 500) << named.name;
+    EXPECT_GT(beyond, 500) << named.name;
+  }
+}
+
 TEST(Space, RejectsBadBounds) {
   const double lo[] = {1}, hi[] = {0};
   EXPECT_THROW(Space::realVector(lo, hi), fibtree::spaces::SpaceError);

@@ -21,6 +21,7 @@ struct CollisionContext::Scratch {
   std::vector<Eigen::Vector3d> robot_lo, robot_hi;  // per-robot world bounds
   std::vector<double> interpolated;
   std::vector<double> displacement;
+  spaces::Geodesic geodesic;  // the segment being checked, its cars' curves solved once
   std::vector<char> moving;  // checkChangedMotion's robot flags
   // Moving obstacles' link poses and bounds at the time of the robot being checked.
   std::vector<Eigen::Isometry3d> moving_poses, moving_bound_poses;
@@ -354,10 +355,14 @@ int MotionValidator::segmentCount(const double* a, const double* b, CollisionCon
   const spaces::Space& space = checker_->space();
   s.displacement.resize(space.groupCount());
   space.groupDisplacement(a, b, s.displacement.data());
+  return segmentCountOf(s.displacement);
+}
+
+int MotionValidator::segmentCountOf(const std::vector<double>& displacement) const {
   int n = 1;
   for (std::size_t g = 0; g < group_resolution_.size(); ++g) {
     // Saturate: a huge or NaN count must not wrap (UB) into a check of the end state alone.
-    const double steps = std::ceil(s.displacement[g] / group_resolution_[g]);
+    const double steps = std::ceil(displacement[g] / group_resolution_[g]);
     n = std::max(n, steps < static_cast<double>(INT_MAX) ? static_cast<int>(steps) : INT_MAX);
   }
   return n;
@@ -386,8 +391,11 @@ bool MotionValidator::checkSegment(const double* a, const double* b, CollisionCo
   const spaces::Space& space = checker_->space();
   if (!space.reachableInTime(a, b)) return false;  // the same speed along the whole segment
   if (!valid(b)) return false;
-  const int n = segmentCount(a, b, ctx);
   CollisionContext::Scratch& s = *ctx.scratch_;
+  s.geodesic.reset(space, a, b);
+  s.displacement.resize(space.groupCount());
+  s.geodesic.groupDisplacement(s.displacement.data());
+  const int n = segmentCountOf(s.displacement);
   s.interpolated.resize(space.storageSize());
   double* q = s.interpolated.data();
   // Bisection order: every i in (0, n) is odd * 2^k for exactly one k; coarse strides first.
@@ -400,7 +408,7 @@ bool MotionValidator::checkSegment(const double* a, const double* b, CollisionCo
         if (ctx.interrupt()) return false;
         until_poll = Interrupt::kInterruptStride;
       }
-      space.interpolate(a, b, static_cast<double>(i) / n, q);
+      s.geodesic.point(static_cast<double>(i) / n, q);
       if (!valid(q)) return false;
     }
   }
@@ -415,13 +423,16 @@ double MotionValidator::validFraction(const double* a, const double* b, Collisio
   ++ctx.motion_checks;
   const spaces::Space& space = checker_->space();
   if (!space.reachableInTime(a, b)) return 0.0;  // every prefix has the segment's speed
-  const int n = segmentCount(a, b, ctx);
   CollisionContext::Scratch& s = *ctx.scratch_;
+  s.geodesic.reset(space, a, b);
+  s.displacement.resize(space.groupCount());
+  s.geodesic.groupDisplacement(s.displacement.data());
+  const int n = segmentCountOf(s.displacement);
   s.interpolated.resize(space.storageSize());
   for (int i = 1; i <= n; ++i) {
     if (i % Interrupt::kInterruptStride == 0 && ctx.interrupt()) return static_cast<double>(i - 1) / n;
     const double t = static_cast<double>(i) / n;
-    space.interpolate(a, b, t, s.interpolated.data());
+    s.geodesic.point(t, s.interpolated.data());
     if (!checker_->isValid(s.interpolated.data(), ctx)) return static_cast<double>(i - 1) / n;
   }
   return 1.0;

@@ -177,7 +177,7 @@ struct Search {
       evaluations += node->node_type.lr.right - node->node_type.lr.left;
       for (auto i = node->node_type.lr.left; i < node->node_type.lr.right; ++i) {
         const VertexId id = ids[i];
-        const double d = space.distance(query, states + i * state_size);
+        const double d = space.distanceWithin(query, states + i * state_size, best);
         if ((d < best || (d == best && id < best_id)) && accepted(filter, id)) {
           best = d;
           best_id = id;
@@ -220,7 +220,7 @@ std::size_t NearestIndex::searchLevel(const Level& level, const double* query, c
   if (!level.tree || !level.tree->root_node) {
     for (std::size_t i = 0; i < level.view.count; ++i) {
       const VertexId id = level.ids[i];
-      const double d = space_.distance(query, level.states.data() + i * n);
+      const double d = space_.distanceWithin(query, level.states.data() + i * n, best);
       if ((d < best || (d == best && id < best_id)) && accepted(filter, id)) {
         best = d;
         best_id = id;
@@ -264,7 +264,7 @@ VertexId NearestIndex::search(const double* query, const VertexFilter* filter, d
   evaluated += published - std::min(published, set->sealed);
   for (std::size_t i = set->sealed; i < published; ++i) {
     const auto id = static_cast<VertexId>(i);
-    const double d = space_.distance(query, store_.state(id) + key_offset_);
+    const double d = space_.distanceWithin(query, store_.state(id) + key_offset_, best);
     if ((d < best || (d == best && id < best_id)) && accepted(filter, id)) {
       best = d;
       best_id = id;

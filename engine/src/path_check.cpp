@@ -105,8 +105,9 @@ PathCheck checkPath(const Problem& problem, const std::vector<std::vector<double
       return out;
     }
     const int steps = motion.segmentCount(a, b, ctx);
+    const spaces::Geodesic segment(space, a, b);
     for (int i = 1; i <= steps; ++i) {  // in order, so the first bad state is the earliest
-      space.interpolate(a, b, static_cast<double>(i) / steps, q.data());
+      segment.point(static_cast<double>(i) / steps, q.data());
       if (!checker->isValid(q.data(), ctx)) {
         out.segment = static_cast<int>(s);
         out.state = q;

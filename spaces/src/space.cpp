@@ -256,9 +256,11 @@ void Space::finish() {
   group_count_ = 0;
   all_real_ = true;
   timed_ = false;
+  has_curves_ = false;
   euclidean_axes_.clear();
   for (const Component& c : components_) {
     timed_ = timed_ || c.time;
+    has_curves_ = has_curves_ || c.kind == ComponentKind::ReedsShepp;
     storage_ = std::max(storage_, c.offset + c.size);
     dof_ += c.dof;
     group_count_ = std::max(group_count_, c.group + 1);
@@ -353,7 +355,80 @@ double Space::distance(const double* a, const double* b) const {
   return metric_ == Metric::LInfinity ? m : std::sqrt(s);
 }
 
+double Space::distanceWithin(const double* a, const double* b, double bound) const {
+  if (!has_curves_) return distance(a, b);
+  // Pass 1: the exact terms of every other component, and per car the larger of its chord and its
+  // turn x radius (a curve's arcs turn it by at least its heading change). Shrunk (by 1e-9, and
+  // 1e-8 radii: the solver accepts curves that miss the goal by 1e-9 radii) so that rounding can
+  // never make the bound exceed the exact distance.
+  double exact_max = 0.0, low_max = 0.0, low_sum = 0.0;
+  // The cars by their lower bounds, so that pass 2 solves the likeliest to exceed the bound first.
+  constexpr std::size_t kSortedCars = 32;
+  std::pair<double, std::size_t> cars[kSortedCars];
+  std::size_t car_count = 0;
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
+    const double* pa = a + c.offset;
+    const double* pb = b + c.offset;
+    double d = 0.0;
+    switch (c.kind) {
+      case ComponentKind::Real:
+        for (int i = 0; i < c.size; ++i) {
+          const double di = std::abs(pa[i] - pb[i]);
+          exact_max = std::max(exact_max, di);
+          low_sum += di * di;
+        }
+        continue;
+      case ComponentKind::ReedsShepp: {
+        const double rho = curves_[k]->turningRadius();
+        const double chord = std::hypot(pa[0] - pb[0], pa[1] - pb[1]);
+        const double turn = rho * angleBetween(pa[2], pb[2]);
+        d = std::max(0.0, std::max(chord, turn) * (1.0 - 1e-9) - 1e-8 * rho);
+        low_max = std::max(low_max, d);
+        if (car_count < kSortedCars) cars[car_count] = {d, k};
+        ++car_count;
+        low_sum += d * d;
+        continue;
+      }
+      case ComponentKind::SO2: d = angleBetween(pa[0], pb[0]); break;
+      case ComponentKind::SO3: d = quaternionAngle(pa, pb); break;
+    }
+    exact_max = std::max(exact_max, d);
+    low_sum += d * d;
+  }
+  if (metric_ == Metric::L2) {
+    const double low = std::sqrt(low_sum) * (1.0 - 1e-12);  // a sum in another order than distance()'s
+    return low > bound ? low : distance(a, b);
+  }
+  double m = std::max(exact_max, low_max);
+  if (m > bound) return m;
+  // Pass 2 (L-infinity): the curves, stopping at the first above the bound. A maximum does not
+  // depend on the order of its terms, so within the bound this is distance(a, b) exactly.
+  m = exact_max;
+  if (car_count <= kSortedCars) {
+    std::sort(cars, cars + car_count, [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (std::size_t i = 0; i < car_count; ++i) {
+      const Component& c = components_[cars[i].second];
+      m = std::max(m, curves_[cars[i].second]->distance(a + c.offset, b + c.offset));
+      if (m > bound) return m;
+    }
+    return m;
+  }
+  for (std::size_t k = 0; k < components_.size(); ++k) {
+    const Component& c = components_[k];
+    if (c.kind != ComponentKind::ReedsShepp) continue;
+    m = std::max(m, curves_[k]->distance(a + c.offset, b + c.offset));
+    if (m > bound) return m;
+  }
+  return m;
+}
+
 void Space::groupDisplacement(const double* a, const double* b, double* out) const {
+  groupDisplacementAlong(a, b, nullptr, out);
+}
+
+void Space::groupDisplacementAlong(const double* a, const double* b, const detail::Curve* curves,
+                                   double* out) const {
   std::fill(out, out + group_count_, 0.0);
   for (std::size_t k = 0; k < components_.size(); ++k) {
     const Component& c = components_[k];
@@ -368,7 +443,8 @@ void Space::groupDisplacement(const double* a, const double* b, double* out) con
         // The car sweeps its curve, not the chord. A body point r from the car's origin moves at
         // most s (1 + r / radius) over a curve of length s; dividing s by a radius below 1 keeps
         // that within (1 + r) x the displacement, the bound SE(2) displacements also obey.
-        const double d = curves_[k]->distance(pa, pb) / std::min(1.0, curves_[k]->turningRadius());
+        const double length = curves ? curves_[k]->turningRadius() * (curves++)->total : curves_[k]->distance(pa, pb);
+        const double d = length / std::min(1.0, curves_[k]->turningRadius());
         sq = d * d;
         break;
       }
@@ -388,6 +464,11 @@ void Space::groupDisplacement(const double* a, const double* b, double* out) con
 }
 
 void Space::interpolate(const double* a, const double* b, double t, double* out) const {
+  interpolateAlong(a, b, t, nullptr, out);
+}
+
+void Space::interpolateAlong(const double* a, const double* b, double t, const detail::Curve* curves,
+                             double* out) const {
   if (all_real_) {
     for (int i = 0; i < storage_; ++i) out[i] = a[i] + t * (b[i] - a[i]);
     return;
@@ -402,7 +483,15 @@ void Space::interpolate(const double* a, const double* b, double t, double* out)
         for (int i = 0; i < c.size; ++i) po[i] = pa[i] + t * (pb[i] - pa[i]);
         break;
       case ComponentKind::ReedsShepp:
-        curves_[k]->interpolate(pa, pb, t, po);
+        if (!curves)
+          curves_[k]->interpolate(pa, pb, t, po);
+        else if (t >= 1.0)  // the ends exactly, as ReedsSheppCurves::interpolate returns them
+          std::copy(pb, pb + 3, po);
+        else if (t <= 0.0)
+          std::copy(pa, pa + 3, po);
+        else
+          curves_[k]->walk(pa, *curves, t, po);
+        if (curves) ++curves;
         break;
       case ComponentKind::SO2:
         po[0] = t >= 1.0 ? pb[0] : wrapAngle(pa[0] + t * wrapAngle(pb[0] - pa[0]));
@@ -633,6 +722,37 @@ std::string Space::describe() const {
     }
   }
   return out.str();
+}
+
+Geodesic::Geodesic() = default;
+Geodesic::Geodesic(const Space& space, const double* a, const double* b) { reset(space, a, b); }
+Geodesic::Geodesic(const Geodesic&) = default;
+Geodesic::Geodesic(Geodesic&&) noexcept = default;
+Geodesic& Geodesic::operator=(const Geodesic&) = default;
+Geodesic& Geodesic::operator=(Geodesic&&) noexcept = default;
+Geodesic::~Geodesic() = default;
+
+void Geodesic::reset(const Space& space, const double* a, const double* b) {
+  space_ = &space;
+  const int n = space.storageSize();
+  a_.assign(a, a + n);
+  b_.assign(b, b + n);
+  curves_.clear();
+  if (!space.has_curves_) return;
+  for (std::size_t k = 0; k < space.components_.size(); ++k) {
+    const Component& c = space.components_[k];
+    if (c.kind == ComponentKind::ReedsShepp) curves_.push_back(space.curves_[k]->shortest(a + c.offset, b + c.offset));
+  }
+}
+
+void Geodesic::point(double t, double* out) const {
+  if (!space_) throw SpaceError("Geodesic: point() before reset()");
+  space_->interpolateAlong(a_.data(), b_.data(), t, curves_.empty() ? nullptr : curves_.data(), out);
+}
+
+void Geodesic::groupDisplacement(double* out) const {
+  if (!space_) throw SpaceError("Geodesic: groupDisplacement() before reset()");
+  space_->groupDisplacementAlong(a_.data(), b_.data(), curves_.empty() ? nullptr : curves_.data(), out);
 }
 
 }  // namespace fibtree::spaces

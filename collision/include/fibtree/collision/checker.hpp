@@ -153,6 +153,7 @@ class MotionValidator {
 
  private:
   bool checkSegment(const double* a, const double* b, CollisionContext& ctx, const std::vector<char>* moving) const;
+  int segmentCountOf(const std::vector<double>& group_displacement) const;
   std::shared_ptr<const ValidityChecker> checker_;
   double resolution_fraction_;
   std::vector<double> group_resolution_;

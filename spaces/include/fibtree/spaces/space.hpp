@@ -22,7 +22,9 @@ namespace fibtree::spaces {
 
 namespace detail {
 class ReedsSheppCurves;  // spaces/src/reeds_shepp.hpp; keeps OMPL out of this header
+struct Curve;
 }
+class Geodesic;
 
 /// Which metric a space measures with. L-infinity is the paper's: the largest displacement of any
 /// DoF of any robot, a rotation counting by its angle. L2 combines the same per-DoF terms by sqrt of sum.
@@ -106,6 +108,10 @@ class Space {
 
   // ---- metric ---------------------------------------------------------------------------------
   double distance(const double* a, const double* b) const;
+  /// distance(a, b), bit for bit, when it is at most `bound`; otherwise some value above `bound`.
+  /// For nearest-neighbour scans: a car's curve is solved only when its chord and its turn (a lower
+  /// bound of the curve's length) leave it a chance of being within the bound.
+  double distanceWithin(const double* a, const double* b, double bound) const;
   /// The largest distance between two states of the space under its metric.
   double maxExtent() const { return max_extent_; }
   /// Per-group Euclidean displacement (rotations by angle, cars by curve length, over the turning
@@ -136,7 +142,11 @@ class Space {
   std::string describe() const;
 
  private:
+  friend class Geodesic;
   void finish();
+  /// interpolate() and groupDisplacement() with each car's curve given (null: solved here).
+  void interpolateAlong(const double* a, const double* b, double t, const detail::Curve* curves, double* out) const;
+  void groupDisplacementAlong(const double* a, const double* b, const detail::Curve* curves, double* out) const;
 
   std::vector<Component> components_;
   /// Parallel to components_: the curves of a ReedsShepp component, null for the others.
@@ -149,8 +159,39 @@ class Space {
   int storage_ = 0;
   int group_count_ = 0;
   bool all_real_ = true;
+  bool has_curves_ = false;  ///< some component is a Reeds-Shepp car
   bool timed_ = false;
   double max_extent_ = 0.0;
+};
+
+/// One segment's geodesic, with every car's Reeds-Shepp curve solved once: point(t) equals
+/// space.interpolate(a, b, t) bit for bit, and groupDisplacement() space.groupDisplacement(a, b),
+/// without solving the curves again (a motion check takes tens of points along one segment, and
+/// each solve is some 50 candidate words of trigonometry per car). For spaces without cars it is
+/// interpolate() itself.
+/// Threading: a value owned by one thread at a time; reset() reuses its storage. The space must
+/// outlive the use between reset() and the last point().
+class Geodesic {
+ public:
+  Geodesic();
+  Geodesic(const Space& space, const double* a, const double* b);
+  Geodesic(const Geodesic&);
+  Geodesic(Geodesic&&) noexcept;
+  Geodesic& operator=(const Geodesic&);
+  Geodesic& operator=(Geodesic&&) noexcept;
+  ~Geodesic();
+
+  /// The segment from a to b (copied: later writes to a or b do not change it).
+  void reset(const Space& space, const double* a, const double* b);
+  /// The point at fraction t in [0, 1]; out may be any buffer of the space's storage size.
+  void point(double t, double* out) const;
+  /// Per-group displacement of the segment, as Space::groupDisplacement.
+  void groupDisplacement(double* out) const;
+
+ private:
+  const Space* space_ = nullptr;
+  std::vector<double> a_, b_;
+  std::vector<detail::Curve> curves_;  ///< one per car component, in component order
 };
 
 /// Wraps an angle into [-pi, pi).
