@@ -43,6 +43,11 @@ test-slurm: build
 # search in Release); the concurrency tests under TSan.
 SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode|PathVelocityDecomposition.SolvesAndChecks
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning|FallbackStall.TwoFreeRunning
+# The executables that hold them: the TSan build builds only these (a Debug+TSan build of every test
+# executable took minutes of CI for tests it never runs). The Release suite's
+# Makefile.TsanTargetsHoldEveryTSanTest fails when a test above lives in an executable not listed here.
+TSAN_TARGETS := fibtree cli_bad_input_test fallback_stall_test fibration_test limits_test nearest_test ompl_bridge_test \
+  parallel_test planner_test stop_token_test tails_test taskspace_test
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel
 # code), and they hold the problem fibtree handed it; its FMT leaks a motion and its states
@@ -61,7 +66,7 @@ test-asan: deps
 
 test-tsan: deps
 	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=thread -DFIBTREE_BUILD_PERF=OFF > /dev/null
-	@cmake --build build-tsan -j$(JOBS)
+	@cmake --build build-tsan -j$(JOBS) --target $(TSAN_TARGETS)
 	@cd build-tsan && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 FIBTREE_SOAK_SOLVES=100 \
 	  ctest --output-on-failure -j$(JOBS) -R '$(CONCURRENCY_TESTS)'
 

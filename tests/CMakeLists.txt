@@ -36,6 +36,13 @@ fibtree_test(stop_token_test stop_token_test.cpp)
 fibtree_test(cli_check_test cli_check_test.cpp)
 target_compile_definitions(cli_check_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>")
 add_dependencies(cli_check_test fibtree)
+# The Makefile's TSan run builds only TSAN_TARGETS: every test it selects must live in one of them.
+find_program(FIBTREE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(FIBTREE_PYTHON3 AND FIBTREE_SANITIZE STREQUAL "" AND NOT FIBTREE_FUZZ)
+  add_test(NAME Makefile.TsanTargetsHoldEveryTSanTest
+           COMMAND ${FIBTREE_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-tsan-targets.py ${PROJECT_SOURCE_DIR}/Makefile
+                   ${PROJECT_BINARY_DIR})
+endif()
 # The soak program with a small N (perf/soak.cpp; the full 10^4 is run by hand).
 if(TARGET fibtree_soak)
   add_test(NAME SoakProgram.ThreeHundredSolves COMMAND fibtree_soak --solves 300 --warmup 100)
