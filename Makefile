@@ -34,7 +34,8 @@ test-slurm: build
 	@bash scripts/install-deps.sh --slurm
 	@bash scripts/slurm/test-slurm.sh $(FIBTREE)
 
-# Sanitizer runs (CI runs both): the whole suite under ASan+UBSan except the tests labelled slow
+# Sanitizer runs (CI runs both; the thousand-solve soak runs 1000 solves in Release, 200 under ASan
+# and 100 under TSan, where each solve costs 10-30x): the whole suite under ASan+UBSan except the tests labelled slow
 # (flat planners in 12-24 dimensions and the URDF scenarios' 30-96-DoF solves, minutes under
 # instrumentation; the URDF code itself runs there through its unit and bad-input tests; the
 # browser test's pages, whose generator runs there through the view bad-input and cap tests; the
@@ -59,7 +60,7 @@ OMPL_QRRT_TESTS := Baselines.OmplQrrt|Baselines.QrrtSolves|Baselines.EachStops|B
 test-asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DFIBTREE_SANITIZE=address -DFIBTREE_BUILD_PERF=OFF > /dev/null
 	@cmake --build build-asan -j$(JOBS)
-	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 FIBTREE_SOAK_SOLVES=200 \
 	  ctest --output-on-failure -j$(JOBS) -E '$(SLOW_TESTS)|$(OMPL_QRRT_TESTS)'
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j$(JOBS) -R '$(OMPL_QRRT_TESTS)'
