@@ -83,6 +83,7 @@ struct SolveOptions {
   std::optional<std::uint64_t> restart_unit;
   std::optional<std::uint64_t> fallback_after;
   std::optional<std::uint64_t> fallback_stall;
+  bool unbudgeted_sections = false;  // issue 13, drones-in-pipe
   // Issue 11, task space.
   bool joint_nearest = false;
   std::string task_rrt_mode = "fair";
@@ -170,6 +171,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
   if (o.fallback_after) settings.fallback_after_iterations = *o.fallback_after;
   if (o.fallback_stall) settings.fallback_stall_iterations = *o.fallback_stall;
+  settings.budgeted_parallel_sections = !o.unbudgeted_sections;
   settings.tcp_nearest = !o.joint_nearest;
   settings.timed_nearest = !o.untimed_nearest;
   settings.time_branches = !o.no_time_branches;
@@ -392,6 +394,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--fallback-stall", solve.fallback_stall,
                         "... or once the root has gone N iterations without cutting its goal distance by 1 % "
                         "(default 500; 0: only --fallback-after)");
+  solve_cmd->add_flag("--unbudgeted-sections", solve.unbudgeted_sections,
+                      "Parallel section search as Alg. 6: whole team checked, run to its end when the node starts "
+                      "(tail remedy off)");
   solve_cmd->add_flag("--joint-nearest", solve.joint_nearest,
                       "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
   solve_cmd->add_flag("--untimed-nearest", solve.untimed_nearest,

@@ -56,6 +56,8 @@ target_compile_definitions(tails_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fi
 add_dependencies(tails_test fibtree)
 fibtree_test(shortcut_budget_test shortcut_budget_test.cpp)
 target_include_directories(shortcut_budget_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fibtree_test(parallel_section_test parallel_section_test.cpp)
+target_include_directories(parallel_section_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 # fibtree view pages in headless Chromium (WebGL on SwiftShader); screenshots in build/view-test/.
 fibtree_test(view_browser_test view_browser_test.cpp)
 target_compile_definitions(view_browser_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fibtree>"

@@ -18,6 +18,7 @@
 #include "root_restarts.hpp"
 #include "root_stall.hpp"
 #include "search_trace.hpp"
+#include "parallel_section.hpp"
 #include "section_search.hpp"
 #include "task_steering.hpp"
 #include "time_section.hpp"
@@ -372,6 +373,20 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     const bool reached = ArmSectionSearch{tree, id, planner_of(id), children, rng, ctx, &stop}.run();
     if (trace) trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
   };
+  // Parallel nodes' section searches in slices within their work budget (parallel_section.hpp);
+  // Alg. 6 run to its end in the paper's mode and in deterministic rounds.
+  std::unique_ptr<ParallelSections> parallel_sections;
+  if (resolved.section_search && settings.budgeted_parallel_sections && !settings.paper_defaults &&
+      !settings.deterministic)
+    parallel_sections = std::make_unique<ParallelSections>(tree, planners, settings.max_permutations,
+                                                           settings.parallel_section_floor, settings.seed);
+  auto budgetedSection = [&](int id, collision::CollisionContext& ctx) {
+    if (!parallel_sections || !parallel_sections->covers(id)) return;
+    NodePlanner& planner = planner_of(id);
+    ParallelSections::Ended ended;
+    parallel_sections->run(id, planner, ctx, &stop, trace ? &ended : nullptr);
+    if (ended.ended) trace->sectionSearch(id, ended.reached, planner.vertices() - ended.added, ended.seconds);
+  };
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     // A node over task-space arms (not itself partial) has no generic section search: its
     // straight segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
@@ -381,6 +396,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       if (!started[id].exchange(true) && armSections(id)) runArmSections(id, rng, ctx);
       return;
     }
+    if (parallel_sections && parallel_sections->covers(id)) return budgetedSection(id, ctx);
     if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !hasTimeFiber(tree, id)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());

@@ -405,6 +405,23 @@ VertexId NodePlanner::addChain(VertexId from, const std::vector<std::vector<doub
   return last;
 }
 
+VertexId NodePlanner::addCheckedState(VertexId parent, const double* q, const scheduler::StopToken* stop,
+                                      bool* reached_goal) {
+  if (reached_goal) *reached_goal = false;
+  if (!chargeVertex()) return kNoVertex;
+  const VertexId id = addVertex(q, parent);
+  if (id == kNoVertex) {
+    refundVertex();
+    return kNoVertex;
+  }
+  index_.update();
+  if (setup_.goal->satisfied(q)) {
+    publishSolution(id, stop);
+    if (reached_goal) *reached_goal = true;
+  }
+  return id;
+}
+
 bool NodePlanner::keyOf(const double* q, double* key) const {
   if (!setup_.nearest_key) {
     std::copy(q, q + space_.storageSize(), key);

@@ -235,11 +235,19 @@ class NodePlanner {
                     bool* reached_goal, std::size_t* valid_count = nullptr,
                     const scheduler::StopToken* stop = nullptr);
 
+  /// Adds q as a child of vertex `parent` without checking the segment: the caller checked it
+  /// (engine/src/parallel_section.cpp checks only the robots a segment moves). Marks the node
+  /// solved when q is in the goal region and then reports true through `reached_goal`.
+  /// kNoVertex when the tree is full or the memory budget spent.
+  VertexId addCheckedState(VertexId parent, const double* q, const scheduler::StopToken* stop, bool* reached_goal);
+
   bool solved() const { return goal_vertex_.load(std::memory_order_acquire) != kNoVertex; }
   std::uint64_t iterations() const { return iterations_.load(std::memory_order_relaxed); }
   /// Link checks (collision::CollisionContext::link_checks) of this node's expand() calls and
   /// of the nodes below it (NodeSetup::work_children) so far.
   std::uint64_t subtreeSearchWork() const;
+  /// Link checks of this node's own expand() calls so far.
+  std::uint64_t ownSearchWork() const { return search_link_checks_.load(std::memory_order_relaxed); }
   std::size_t vertices() const { return store_.size(); }
   const spaces::Space& space() const { return space_; }
   const NodeSetup& setup() const { return setup_; }

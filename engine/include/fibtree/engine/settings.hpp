@@ -166,6 +166,16 @@ struct PlannerSettings {
   /// tree (to goal vertices drawn uniformly), not only the paths the child publishes. Not in the
   /// paper's mode.
   bool time_branches = true;
+
+  // Budgeted parallel section search (issue 13, drones-in-pipe; engine/src/parallel_section.cpp,
+  // docs/DESIGN.md "Search tails"). A parallel node's section search checks only the robot a
+  // segment moves, orders the robots greedily (the first that can follow its path goes next),
+  // and runs in slices within a work budget: `parallel_section_floor` checks of the node's whole
+  // team (in link checks) at first, then as many link checks as the node's own RRT has spent,
+  // resuming where it stopped. Off: Alg. 6's parallel search run to its end when the node starts
+  // (as in the paper's mode and in --deterministic).
+  bool budgeted_parallel_sections = true;
+  std::uint64_t parallel_section_floor = 2000;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
