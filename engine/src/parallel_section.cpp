@@ -68,6 +68,22 @@ void ParallelSection::beginGreedyPass() {
   ++passes_;
 }
 
+bool ParallelSection::nextPass() {
+  if (passes_ > max_orders_) {
+    state_ = State::Spent;
+    return false;
+  }
+  beginGreedyPass();
+  if (passes_ % 2 == 1) {  // passes 3, 5, ...: interleaved
+    waypoint_.assign(children_.size(), 1);
+    blocked_at_.assign(children_.size(), 0);
+    progress_ = 1;
+    mover_ = 0;
+    phase_ = Phase::Interleaved;
+  }
+  return true;
+}
+
 bool ParallelSection::advance(NodePlanner& planner, const std::vector<double>& to, const scheduler::StopToken* stop) {
   bool reached = false;
   const VertexId id = planner.addCheckedState(at_, to.data(), stop, &reached);
@@ -93,7 +109,42 @@ bool ParallelSection::step(NodePlanner& planner, collision::CollisionContext& ct
         return state_ == State::Running;
       }
       if (stop && stop->stopRequested()) return false;  // interrupted: redo this segment later
-      beginGreedyPass();
+      return nextPass();
+    }
+    case Phase::Interleaved: {
+      // The robot moving now keeps moving; when it is blocked or done, the first robot in the
+      // order that is neither done nor blocked since the last advance takes over.
+      const std::size_t k = order_.size();
+      auto movable = [&](std::size_t i) {
+        const int r = order_[i];
+        return waypoint_[r] < paths_[static_cast<std::size_t>(r)]->states.size() && blocked_at_[r] < progress_;
+      };
+      if (!movable(mover_)) {
+        std::size_t i = 0;
+        while (i < k && !movable(i)) ++i;
+        if (i == k) {
+          bool all_done = true;
+          for (std::size_t r = 0; r < k; ++r) all_done = all_done && waypoint_[r] >= paths_[r]->states.size();
+          if (all_done) {
+            phase_ = Phase::Final;
+            return true;
+          }
+          return nextPass();  // every robot left is blocked by the others where they stand
+        }
+        mover_ = i;
+      }
+      const int j = order_[mover_];
+      next_ = q_;
+      tree_.insert(tree_.node(node_).children[static_cast<std::size_t>(j)],
+                   paths_[static_cast<std::size_t>(j)]->states[waypoint_[j]].data(), next_.data());
+      if (motion.checkChangedMotion(q_.data(), next_.data(), ctx)) {
+        if (!advance(planner, next_, stop)) return false;
+        ++waypoint_[j];
+        ++progress_;
+        return state_ == State::Running;
+      }
+      if (stop && stop->stopRequested()) return false;
+      blocked_at_[j] = progress_;
       return true;
     }
     case Phase::Greedy: {
@@ -102,12 +153,7 @@ bool ParallelSection::step(NodePlanner& planner, collision::CollisionContext& ct
         return true;
       }
       if (candidate_ >= remaining_.size()) {  // every remaining robot is blocked: next pass
-        if (passes_ > max_orders_) {
-          state_ = State::Spent;
-          return false;
-        }
-        beginGreedyPass();
-        return true;
+        return nextPass();
       }
       const int j = remaining_[candidate_];
       const PathSnapshot& path = *paths_[static_cast<std::size_t>(j)];

@@ -5,8 +5,10 @@
 //   1. one synchronised pass (all robots along their paths by normalised arc length), then
 //   2. robot after robot, each order chosen greedily: from where the team stands, the first
 //      remaining robot that can follow its whole path while the others wait goes next; a robot
-//      that is blocked is tried again after the next one has moved. Up to max_permutations such
-//      passes (the first in the children's order, the others shuffled).
+//      that is blocked is tried again after the next one has moved. Then, alternating with such
+//      passes, interleaved ones: robots advance waypoint by waypoint, a blocked robot waits
+//      where it got to while the others move (two lanes that cross each other's starts need
+//      that). Up to max_permutations passes (the first in the children's order, then shuffled).
 // Segments along which one robot moves are checked for that robot alone (and its pairs):
 // MotionValidator::checkChangedMotion, the same answer as a whole-team check from a valid state,
 // at 1/k of the cost for k robots. Every segment that passed stays in the tree.
@@ -48,9 +50,11 @@ class ParallelSection {
   std::size_t added() const { return added_; }
 
  private:
-  enum class Phase { Start, Sync, Greedy, Final };
+  enum class Phase { Start, Sync, Greedy, Interleaved, Final };
   void begin(const NodePlanner& planner);
   void beginGreedyPass();
+  /// The pass after a failed one (or Spent): robot-by-robot and interleaved passes alternate.
+  bool nextPass();
   /// One step; false when this call must end (budget, stop, solved or spent).
   bool step(NodePlanner& planner, collision::CollisionContext& ctx, const scheduler::StopToken* stop);
   /// Adds `to` (checked from the current vertex) and moves there; false when the tree is full.
@@ -79,6 +83,12 @@ class ParallelSection {
   std::size_t candidate_ = 0, next_waypoint_ = 1;
   VertexId base_ = 0, at_ = 0;
   std::vector<double> base_q_, q_, next_;
+  // Interleaved pass: robots advance waypoint by waypoint; a blocked robot waits where it is
+  // and is tried again once another robot has advanced (progress_ counts the advances).
+  std::vector<std::size_t> waypoint_;
+  std::vector<std::uint64_t> blocked_at_;
+  std::uint64_t progress_ = 0;
+  std::size_t mover_ = 0;  ///< index into order_ of the robot moving now
 };
 
 /// The parallel section searches of one solve, one per parallel node, each run by one worker at
