@@ -247,12 +247,17 @@ bool ParallelSections::run(int id, NodePlanner& planner, collision::CollisionCon
     slot.search = std::make_unique<ParallelSection>(tree_, id, std::move(children), max_orders_,
                                                     spaces::streamSeed(seed_, static_cast<std::uint64_t>(id) + 1, 0x5ec7));
     slot.planner = &planner;
+    slot.spent.store(0, std::memory_order_relaxed);  // a fresh root's share starts from its own work
   }
   const std::uint64_t spent = slot.spent.load(std::memory_order_relaxed);
+  if (spent >= allowed) {
+    slot.busy.store(false, std::memory_order_release);
+    return false;
+  }
   const std::uint64_t before = slot.search->linkChecks();
   const auto started_at = std::chrono::steady_clock::now();
   const ParallelSection::State was = slot.search->state();
-  const ParallelSection::State state = slot.search->resume(planner, ctx, allowed > spent ? allowed - spent : 0, stop);
+  const ParallelSection::State state = slot.search->resume(planner, ctx, allowed - spent, stop);
   slot.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at).count();
   slot.spent.fetch_add(slot.search->linkChecks() - before, std::memory_order_relaxed);
   const bool solved = state == ParallelSection::State::Solved;
