@@ -83,6 +83,7 @@ struct SolveOptions {
   std::optional<std::uint64_t> restart_unit;
   std::optional<std::uint64_t> fallback_after;
   std::optional<std::uint64_t> fallback_stall;
+  std::optional<double> fiber_rest_bias;
   // Issue 11, task space.
   bool joint_nearest = false;
   std::string task_rrt_mode = "fair";
@@ -170,6 +171,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (o.restart_unit) settings.restart_unit_iterations = *o.restart_unit;
   if (o.fallback_after) settings.fallback_after_iterations = *o.fallback_after;
   if (o.fallback_stall) settings.fallback_stall_iterations = *o.fallback_stall;
+  if (o.fiber_rest_bias) settings.fiber_rest_bias = *o.fiber_rest_bias;
   settings.tcp_nearest = !o.joint_nearest;
   settings.timed_nearest = !o.untimed_nearest;
   settings.time_branches = !o.no_time_branches;
@@ -392,6 +394,10 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--fallback-stall", solve.fallback_stall,
                         "... or once the root has gone N iterations without cutting its goal distance by 1 % "
                         "(default 500; 0: only --fallback-after)");
+  solve_cmd->add_option("--fiber-rest-bias", solve.fiber_rest_bias,
+                        "Share of the samples whose arm and yaw over a base planned below stay near the start-goal "
+                        "segment (default 0.5; 0: uniform)")
+      ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_flag("--joint-nearest", solve.joint_nearest,
                       "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
   solve_cmd->add_flag("--untimed-nearest", solve.untimed_nearest,

@@ -264,7 +264,11 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       setup.sampler = sampler;
       addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     } else if (!children.empty()) {
-      setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+      std::shared_ptr<const FiberRestHint> rest;
+      if (!settings.paper_defaults && settings.fiber_rest_bias > 0.0 && !FiberRestHint::restAxes(tree, i).empty())
+        rest = std::make_shared<FiberRestHint>(tree, i, setup.start, goal_state, settings.fiber_rest_bias,
+                                               settings.fiber_rest_radius);
+      setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings, std::move(rest));
       addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     }
     // Timed nodes extend forwards in time within the speed limit (spec A.7.6).

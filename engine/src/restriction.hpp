@@ -2,10 +2,12 @@
 // Internal: Fibration-RRT's restriction sampler (Alg. 5) and bottom-up goal regions.
 // Threading: both are immutable after construction and are called concurrently by workers.
 #include <algorithm>
+#include <memory>
 #include <vector>
 
 #include "fibtree/engine/fibration_tree.hpp"
 #include "fibtree/engine/settings.hpp"
+#include "fiber_rest.hpp"
 #include "node_planner.hpp"
 
 namespace fibtree::engine::detail {
@@ -14,10 +16,11 @@ namespace fibtree::engine::detail {
 // children's trees and solution paths; the fiber (coordinates no child covers) is uniform.
 class RestrictionSampler final : public NodeSampler {
  public:
+  /// `rest`: the fiber's rest-pose hint (fiber_rest.hpp), or null.
   RestrictionSampler(const FibrationTree& tree, int node, std::vector<const NodePlanner*> children,
-                     const PlannerSettings& settings)
+                     const PlannerSettings& settings, std::shared_ptr<const FiberRestHint> rest = nullptr)
       : tree_(tree), node_(node), children_(std::move(children)), path_bias_(settings.path_bias),
-        path_radius_(settings.path_radius), perturbation_(settings.perturbation_radius) {}
+        path_radius_(settings.path_radius), perturbation_(settings.perturbation_radius), rest_(std::move(rest)) {}
 
   void sample(spaces::Rng& rng, double* out, double* scratch) const override {
     tree_.node(node_).space.sampleUniform(rng, out);
@@ -26,6 +29,7 @@ class RestrictionSampler final : public NodeSampler {
       sampleChild(*children_[k], rng, scratch);
       tree_.insert(ids[k], scratch, out);
     }
+    if (rest_) rest_->apply(rng, out);
   }
 
   /// One restricted sample of a child: near its solution path with probability path_bias, else
@@ -50,6 +54,7 @@ class RestrictionSampler final : public NodeSampler {
   int node_;
   std::vector<const NodePlanner*> children_;
   double path_bias_, path_radius_, perturbation_;
+  std::shared_ptr<const FiberRestHint> rest_;
 };
 
 // Bottom-up goals ("liftable goal region"): a node reaches its goal when every child's

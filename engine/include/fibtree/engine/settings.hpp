@@ -166,6 +166,14 @@ struct PlannerSettings {
   /// tree (to goal vertices drawn uniformly), not only the paths the child publishes. Not in the
   /// paper's mode.
   bool time_branches = true;
+
+  // Rest-pose fiber hint (issue 13, forest; docs/DESIGN.md "Search tails"): a node whose fiber
+  // completes robots planned below as their bases (a mobile manipulator's yaw and arm over its
+  // base disk) draws those coordinates, with this probability, near the straight segment from its
+  // start to its goal (uniform in a box of half-width `fiber_rest_radius`), else uniformly.
+  // 0: off. Not in the paper's mode.
+  double fiber_rest_bias = 0.5;
+  double fiber_rest_radius = 0.1;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
