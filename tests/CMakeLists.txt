@@ -100,3 +100,6 @@ target_compile_definitions(time_test PRIVATE FIBTREE_CLI_PATH="$<TARGET_FILE:fib
 add_dependencies(time_test fibtree)
 # Issue 11, the Hopf fibration (spaces/hopf.hpp).
 fibtree_test(hopf_test hopf_test.cpp)
+# Issue 13, forest: the rest-pose fiber hint (engine/src/fiber_rest.hpp).
+fibtree_test(fiber_rest_test fiber_rest_test.cpp)
+target_include_directories(fiber_rest_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

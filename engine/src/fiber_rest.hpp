@@ -23,10 +23,11 @@ namespace fibtree::engine::detail {
 
 class FiberRestHint {
  public:
-  /// The fiber coordinates of `node` that belong to a robot with coordinates in a child as well
-  /// (its base below) and that include a real (joint) coordinate: a car's yaw over its position,
-  /// or a drone's rotation, has no rest pose to stay near, and a robot the fiber adds whole (a
-  /// prioritization's ProjectionSubspace) plans its own path.
+  /// The fiber coordinates of `node` that complete a mobile manipulator over its planar base: a
+  /// robot whose position (two coordinates) a child covers and whose fiber includes real (joint)
+  /// coordinates. A car's yaw over its position has no rest pose to stay near; a robot the fiber
+  /// adds whole (a prioritization's ProjectionSubspace) plans its own path; a drone's tilt over
+  /// its R^3 position is left out until measured (drones-in-pipe's leaves are tuned apart).
   static std::vector<int> restAxes(const FibrationTree& tree, int node) {
     const FibrationNode& n = tree.node(node);
     const std::vector<int>& fiber = tree.fiberAxes(node);
@@ -35,10 +36,11 @@ class FiberRestHint {
     for (std::size_t r = 0; r < n.robots.size(); ++r) {
       const int first = n.state_offsets[r], size = n.robots[r].space.storageSize();
       std::vector<int> free;
-      bool covered = false, joint = false;
+      int covered = 0;
+      bool joint = false;
       for (int a = first; a < first + size; ++a) {
         if (!inFiber(a)) {
-          covered = true;
+          ++covered;
           continue;
         }
         free.push_back(a);
@@ -46,7 +48,7 @@ class FiberRestHint {
           if (c.kind == spaces::ComponentKind::Real && !c.time && a - first >= c.offset && a - first < c.offset + c.size)
             joint = true;
       }
-      if (covered && joint) axes.insert(axes.end(), free.begin(), free.end());
+      if (covered == 2 && joint) axes.insert(axes.end(), free.begin(), free.end());
     }
     return axes;
   }
