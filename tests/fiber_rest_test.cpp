@@ -11,6 +11,7 @@
 
 #include "fiber_rest.hpp"
 #include "fibration_rrt.hpp"
+#include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "test_seed.hpp"
@@ -157,6 +158,31 @@ TEST(FiberRest, OverAFreeBaseAHintedArmCollidesFarLessOftenThanAUniformOne) {
   EXPECT_GE(free_hinted, 270) << "the arm near rest stays inside the base's column";
   // Every state of a path must be free: per state, a uniform arm collides at least 5x as often.
   EXPECT_GE(300 - free_uniform, 5 * (300 - free_hinted));
+}
+
+}  // namespace
+
+namespace {
+
+// Three of forest's robots swapping round the centre pillar, each robot's arm and yaw the fiber
+// over its base disk (tests/data/forest-three-robots.yaml). With the hint the prioritization
+// solves within 400 vertices per tree; without it the same seed ran 39,000 iterations in 30 s
+// without solving, and ended at the vertex limit with 1000 (docs/DESIGN.md, "Search tails").
+TEST(FiberRest, TheThreeRobotForestSwapSolvesWithinAVertexBudget) {
+  scenarios::LoadOptions options;
+  options.data_dir = scenarios::catalogueDir();
+  const engine::Problem problem =
+      scenarios::loadFile(std::string(FIBTREE_SOURCE_DIR) + "/tests/data/forest-three-robots.yaml", options);
+  engine::PlannerSettings s;
+  s.planner = engine::PlannerKind::FibrationRrt;
+  s.threads = 1;
+  s.seed = 2;
+  s.time_limit_s = 600;  // the vertex budget decides, not the clock
+  s.simplify = false;
+  s.max_vertices = 400;
+  const engine::Result r = engine::solve(problem, s);
+  ASSERT_TRUE(r.solved()) << engine::toString(r.status);
+  EXPECT_TRUE(engine::checkPath(problem, r.path).valid);
 }
 
 }  // namespace
