@@ -22,6 +22,7 @@ struct CollisionContext::Scratch {
   std::vector<double> interpolated;
   std::vector<double> displacement;
   std::vector<char> moving;  // checkChangedMotion's robot flags
+  std::vector<std::size_t> near_obstacles;  // obstacles whose box meets the robot's (broad phase)
   // Moving obstacles' link poses and bounds at the time of the robot being checked.
   std::vector<Eigen::Isometry3d> moving_poses, moving_bound_poses;
   std::vector<Eigen::Vector3d> moving_lo, moving_hi;
@@ -264,9 +265,22 @@ bool ValidityChecker::check(const double* state, CollisionContext& ctx, std::str
       }
       rlo = rlo.cwiseMin(s.link_lo[k]);
       rhi = rhi.cwiseMax(s.link_hi[k]);
-      if (moving && !moving[r]) continue;  // where it was in a valid state
-      // Robot against the world, link by link, behind an AABB test (and a box test for meshes).
-      for (const Obstacle& o : obstacles) {
+    }
+    // Robot against the world (not where it was in a valid state): first the obstacles whose box
+    // meets the whole robot's, then link by link, each behind its AABB test (and a box test for
+    // meshes), in the same order as without the first step. A link box inside the robot's meets
+    // only obstacles the robot's box meets, so the result is the same; the obstacles' table is
+    // walked once per robot instead of once per link (forest: 22 obstacles x 11 links).
+    if (!moving || moving[r]) {
+      s.near_obstacles.clear();
+      for (std::size_t i = 0; i < obstacles.size(); ++i)
+        if (overlaps(rlo, rhi, obstacles[i].aabb_lo, obstacles[i].aabb_hi)) s.near_obstacles.push_back(i);
+    }
+    for (std::size_t l = 0; l < model.links().size() && (!moving || moving[r]); ++l) {
+      const Link& link = model.links()[l];
+      const std::size_t k = first_link_[r] + l;
+      for (std::size_t i : s.near_obstacles) {
+        const Obstacle& o = obstacles[i];
         if (!overlaps(s.link_lo[k], s.link_hi[k], o.aabb_lo, o.aabb_hi)) continue;
         if (link.bound_geometry && !shapesCollide(link.bound, *link.bound_geometry, s.bound_poses[k], o.shape, *o.geometry,
                                                   o.pose, s.request, s.result))
