@@ -84,6 +84,7 @@ struct SolveOptions {
   std::optional<std::uint64_t> fallback_after;
   std::optional<std::uint64_t> fallback_stall;
   bool unbudgeted_sections = false;  // issue 13, drones-in-pipe
+  std::optional<double> fiber_rest_bias;
   // Issue 11, task space.
   bool joint_nearest = false;
   std::string task_rrt_mode = "fair";
@@ -172,6 +173,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (o.fallback_after) settings.fallback_after_iterations = *o.fallback_after;
   if (o.fallback_stall) settings.fallback_stall_iterations = *o.fallback_stall;
   settings.budgeted_parallel_sections = !o.unbudgeted_sections;
+  if (o.fiber_rest_bias) settings.fiber_rest_bias = *o.fiber_rest_bias;
   settings.tcp_nearest = !o.joint_nearest;
   settings.timed_nearest = !o.untimed_nearest;
   settings.time_branches = !o.no_time_branches;
@@ -397,6 +399,10 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--unbudgeted-sections", solve.unbudgeted_sections,
                       "Parallel section search as Alg. 6: whole team checked, run to its end when the node starts "
                       "(tail remedy off)");
+  solve_cmd->add_option("--fiber-rest-bias", solve.fiber_rest_bias,
+                        "Share of the samples whose arm and yaw over a base planned below stay near the start-goal "
+                        "segment (default 0.5; 0: uniform)")
+      ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_flag("--joint-nearest", solve.joint_nearest,
                       "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
   solve_cmd->add_flag("--untimed-nearest", solve.untimed_nearest,
