@@ -88,6 +88,7 @@ struct SolveOptions {
   std::string task_rrt_mode = "fair";
   // Issue 11, time.
   bool untimed_nearest = false, no_time_branches = false;
+  bool no_time_route_novelty = false, no_time_shortcut_published = false;  // route novelty below a time fiber
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -173,6 +174,8 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.tcp_nearest = !o.joint_nearest;
   settings.timed_nearest = !o.untimed_nearest;
   settings.time_branches = !o.no_time_branches;
+  settings.time_route_novelty = !o.no_time_route_novelty;
+  settings.time_shortcut_published = !o.no_time_shortcut_published;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
     return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
   settings.task_rrt_mode = o.task_rrt_mode == "authors" ? engine::PlannerSettings::TaskRrtMode::Authors
@@ -398,6 +401,10 @@ int main(int argc, char** argv) {
                       "Timed nodes find nearest neighbours by their metric alone, not among the vertices that reach the sample in time");
   solve_cmd->add_flag("--no-time-branches", solve.no_time_branches,
                       "A time fiber's section search follows only the paths its child publishes, not other branches of its tree");
+  solve_cmd->add_flag("--no-time-route-novelty", solve.no_time_route_novelty,
+                      "A time fiber's branch paths are drawn uniformly, not as the most novel of several against the routes tried");
+  solve_cmd->add_flag("--no-time-shortcut-published", solve.no_time_shortcut_published,
+                      "A time fiber times the paths its arm child publishes as they are, not shortcut");
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
                         "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");
 

@@ -407,8 +407,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     branch_vertices[i].store(0);
     branch_busy[i].store(false);
     if (hasTimeFiber(tree, i) && !settings.paper_defaults && settings.time_branches)
-      branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[tree.node(i).children[0]],
+    {
+      const int child = tree.node(i).children[0];
+      branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[child],
                                                     spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x7b));
+      if (settings.time_route_novelty)
+        branches[i]->preferNovelRoutes(settings, tree.node(child).children.size() == 1
+                                                     ? planners[tree.node(child).children[0]].get() : nullptr);
+    }
   }
   auto timeAlternatives = [&](int id, collision::CollisionContext& ctx) {
     if (!resolved.section_search || !hasTimeFiber(tree, id) || planner_of(id).solved()) return;
@@ -417,10 +423,16 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       if (!timed_paths[id].compare_exchange_strong(k, k + 1)) continue;
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
-      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, child.publishedPath(k)}.run();
+      const PathSnapshot* base = child.publishedPath(k);
+      std::unique_ptr<PathSnapshot> shortened;  // what an arm child publishes unshortened, shortcut
+      if (settings.time_shortcut_published && !settings.paper_defaults && !child.setup().shortcut_published)
+        shortened = shortcutForTiming(child, base->states, spaces::streamSeed(settings.seed, k, 0x5d), &stop);
+      if (shortened) base = shortened.get();
+      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, base}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
       if (reached) return;
+      if (branches[id]) branches[id]->noteTried(*base);
     }
     // Then a path through another branch of the child's tree, while the vertices such sections
     // added stay within the node's own iterations.
@@ -433,6 +445,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       const std::size_t before = planner.vertices();
       const auto started_at = Clock::now();
       const bool reached = TimeSectionSearch{{tree, id, planner, child, ctx, &stop}, branch.get()}.run();
+      if (!reached) branches[id]->noteTried(*branch);
       branch_vertices[id].fetch_add(planner.vertices() - before);
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());

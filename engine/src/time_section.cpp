@@ -1,6 +1,8 @@
 #include "time_section.hpp"
 
 #include "fibtree/engine/shortcut.hpp"
+#include "restriction.hpp"
+#include "task_steering.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -204,7 +206,7 @@ bool TimeSectionSearch::run() {
 ChildBranches::ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
                              std::uint64_t seed, std::size_t scan_per_call)
     : tree_(tree), node_(node), goal_(node_setup.goal), lifted_(node_setup.start), child_(child), rng_(seed),
-      scan_per_call_(scan_per_call) {
+      scan_per_call_(scan_per_call), routes_(tree, tree.node(node).children[0]) {
   const spaces::Space& space = tree.node(node).space;
   std::vector<double> sample(lifted_.size());
   spaces::Rng goal_rng(0x7173);
@@ -214,9 +216,87 @@ ChildBranches::ChildBranches(const FibrationTree& tree, int node, const NodeSetu
   }
 }
 
+void ChildBranches::preferNovelRoutes(const PlannerSettings& settings, const NodePlanner* grandchild, int route_candidates) {
+  novelty_settings_ = &settings;
+  grandchild_ = grandchild;
+  route_candidates_ = std::max(1, route_candidates);
+}
+
+std::unique_ptr<PathSnapshot> shortcutForTiming(const NodePlanner& child, std::vector<std::vector<double>> states,
+                                                std::uint64_t seed, const scheduler::StopToken* stop) {
+  auto path = std::make_unique<PathSnapshot>();
+  path->states = std::move(states);
+  if (path->states.size() > 2) {
+    ShortcutSettings shortcut;  // as published paths (node_planner.cpp): bounded by attempts
+    shortcut.time_limit_s = 1e9;
+    shortcut.max_failures = 60;
+    shortcut.max_attempts = 600;
+    shortcut.seed = seed;
+    path->states = shortcutPath(child.motion(), std::move(path->states), shortcut, stop).path;
+  }
+  path->cumulative.push_back(0.0);
+  for (std::size_t i = 1; i < path->states.size(); ++i)
+    path->cumulative.push_back(path->cumulative.back() +
+                               child.space().distance(path->states[i - 1].data(), path->states[i].data()));
+  return path;
+}
+
+void ChildBranches::noteTried(const PathSnapshot& path) {
+  auto route = routes_.route(path.states);
+  const std::lock_guard<std::mutex> lock(routes_mutex_);
+  routes_.tried(std::move(route));
+}
+
+std::size_t ChildBranches::novel(const std::vector<std::vector<std::vector<double>>>& candidates, bool of_image) const {
+  const std::lock_guard<std::mutex> lock(routes_mutex_);
+  return mostNovel(routes_, candidates, of_image);
+}
+
+std::vector<VertexId> ChildBranches::treePath(VertexId goal_vertex) const {
+  std::vector<VertexId> path;
+  for (VertexId v = goal_vertex; v != kNoVertex; v = child_.store().parent(v)) path.push_back(v);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// A fresh solved tree of the child's only child whose path's route is the most novel of
+// `route_candidates_` (each its setup, a new seed, bounded like the fresh child trees).
+std::unique_ptr<NodePlanner> ChildBranches::freshGrandchild(collision::CollisionContext& ctx,
+                                                            const scheduler::StopToken* stop, std::uint64_t* work) {
+  std::vector<std::unique_ptr<NodePlanner>> trees;
+  std::vector<std::vector<std::vector<double>>> paths;
+  for (int c = 0; c < route_candidates_; ++c) {
+    NodeSetup setup = grandchild_->setup();
+    setup.budget = nullptr;
+    setup.max_vertices = fresh_vertices;
+    setup.stop_when_solved = true;
+    setup.publish_alternatives = false;
+    setup.shortcut_seed = rng_.next();
+    auto fresh = std::make_unique<NodePlanner>(std::move(setup));
+    scheduler::StopToken local(stop);
+    spaces::Rng rng(rng_.next());
+    ExtendScratch scratch;
+    scratch.fit(grandchild_->space().storageSize(), grandchild_->space().storageSize());
+    while (!fresh->solved() && !local.stopRequested()) fresh->expand(256, rng, ctx, scratch, local);
+    if (work) *work += fresh->iterations();
+    if (stop && stop->stopRequested()) return nullptr;
+    if (!fresh->solved()) continue;
+    paths.push_back(fresh->solution()->states);  // already in the routes' image
+    trees.push_back(std::move(fresh));
+  }
+  if (trees.empty()) return nullptr;
+  return std::move(trees[novel(paths, true)]);
+}
+
 std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
                                                   std::uint64_t* work) {
   if (fresh_trees && calls_++ % 2 == 1) {
+    const int child_id = tree_.node(node_).children[0];
+    // Route novelty: the fresh child is sampled over a fresh grandchild tree of a novel route
+    // (the child's own restriction sampling keeps every fresh child near its one grandchild path).
+    std::unique_ptr<NodePlanner> grandchild;
+    if (novelty_settings_ && grandchild_ && tree_.node(child_id).children.size() == 1)
+      grandchild = freshGrandchild(ctx, stop, work);
     NodeSetup setup = child_.setup();
     setup.budget = nullptr;  // a bounded, short-lived tree
     setup.max_vertices = fresh_vertices;
@@ -224,6 +304,13 @@ std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& c
     setup.publish_alternatives = false;
     setup.shortcut_published = true;
     setup.shortcut_seed = rng_.next();
+    if (grandchild) {
+      setup.work_children = {grandchild.get()};
+      if (tree_.hasPartialChild(child_id))
+        setup.sampler = std::make_shared<PartialRestrictionSampler>(tree_, child_id, setup.work_children, *novelty_settings_);
+      else
+        setup.sampler = std::make_shared<RestrictionSampler>(tree_, child_id, setup.work_children, *novelty_settings_);
+    }
     NodePlanner fresh(std::move(setup));
     scheduler::StopToken local(stop);  // a full fresh tree stops itself only
     spaces::Rng rng(rng_.next());
@@ -244,23 +331,17 @@ std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& c
   }
   if (goal_vertices_.empty()) return nullptr;
   const auto n = static_cast<std::size_t>(child_.space().storageSize());
-  auto path = std::make_unique<PathSnapshot>();
-  for (VertexId v = goal_vertices_[rng_.below(goal_vertices_.size())]; v != kNoVertex; v = store.parent(v))
-    path->states.emplace_back(store.state(v), store.state(v) + n);
-  std::reverse(path->states.begin(), path->states.end());
-  if (path->states.size() > 2) {
-    ShortcutSettings shortcut;  // as published paths (node_planner.cpp): bounded by attempts
-    shortcut.time_limit_s = 1e9;
-    shortcut.max_failures = 60;
-    shortcut.max_attempts = 600;
-    shortcut.seed = rng_.next();
-    path->states = shortcutPath(child_.motion(), std::move(path->states), shortcut, stop).path;
+  // Route novelty: the most novel of several drawn goal vertices' tree paths; else one uniformly.
+  const int draws = novelty_settings_ ? route_candidates_ : 1;
+  std::vector<std::vector<std::vector<double>>> candidates;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<std::vector<double>> states;
+    for (VertexId v : treePath(goal_vertices_[rng_.below(goal_vertices_.size())]))
+      states.emplace_back(store.state(v), store.state(v) + n);
+    candidates.push_back(std::move(states));
   }
-  path->cumulative.push_back(0.0);
-  for (std::size_t i = 1; i < path->states.size(); ++i)
-    path->cumulative.push_back(path->cumulative.back() +
-                               child_.space().distance(path->states[i - 1].data(), path->states[i].data()));
-  return path;
+  const std::uint64_t seed = rng_.next();
+  return shortcutForTiming(child_, std::move(candidates[draws > 1 ? novel(candidates) : 0]), seed, stop);
 }
 
 TimedSteering::TimedSteering(std::shared_ptr<const Steering> inner, std::shared_ptr<const collision::MotionValidator> motion,

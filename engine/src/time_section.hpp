@@ -4,12 +4,15 @@
 // the extend step of timed nodes (the sample's time raised into the reachable cone).
 // Threading: TimedSteering is immutable and called concurrently; a TimeSectionSearch runs on one thread.
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "fibtree/collision/checker.hpp"
 #include "fibtree/engine/fibration_tree.hpp"
+#include "fibtree/engine/settings.hpp"
 #include "node_planner.hpp"
 #include "section_inputs.hpp"
+#include "time_routes.hpp"
 
 namespace fibtree::engine::detail {
 
@@ -43,12 +46,18 @@ struct TimeSectionSearch : SectionInputs {
 /// region at the region's latest time (for PathVelocity: a TCP within 0.5 of the target, where
 /// the child aims at 0.1, so both routes round the pillar have such vertices) uniformly among
 /// those found so far, and returns the child's tree path to it, shortcut as published paths
-/// are. Scans at most `scan_per_call` new vertices per call. Threading: one caller at a time
-/// (the child may grow meanwhile).
+/// are. Scans at most `scan_per_call` new vertices per call. Threading: one caller of next() at
+/// a time (the child may grow meanwhile); noteTried() from any thread.
 class ChildBranches {
  public:
   ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
                 std::uint64_t seed, std::size_t scan_per_call = 20000);
+  /// Route novelty (time_routes.hpp): tree paths are the most novel of `route_candidates` goal
+  /// vertices drawn, and a fresh child tree is grown over the most novel of `route_candidates`
+  /// fresh trees of the child's only child (`settings`: their restriction sampler's). Off: as before.
+  void preferNovelRoutes(const PlannerSettings& settings, const NodePlanner* grandchild, int route_candidates = 4);
+  /// A base path the section search followed without reaching the goal (any thread).
+  void noteTried(const PathSnapshot& path);
   /// Null while no vertex of the child's tree lifts into the goal region. Every other call
   /// instead grows a fresh tree of the child (its setup, a new seed, at most `fresh_vertices`)
   /// until it solves and returns its path: one tree reaches its goal region by one route, and
@@ -71,7 +80,23 @@ class ChildBranches {
   std::size_t scanned_ = 0;
   std::vector<VertexId> goal_vertices_;
   std::uint64_t calls_ = 0;
+  RouteMemory routes_;  ///< guarded by routes_mutex_ (noteTried comes from any section's thread)
+  mutable std::mutex routes_mutex_;
+  std::size_t novel(const std::vector<std::vector<std::vector<double>>>& candidates, bool of_image = false) const;
+  const PlannerSettings* novelty_settings_ = nullptr;  ///< null: no route novelty
+  const NodePlanner* grandchild_ = nullptr;
+  int route_candidates_ = 1;
+  std::vector<VertexId> treePath(VertexId goal_vertex) const;
+  std::unique_ptr<NodePlanner> freshGrandchild(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
+                                               std::uint64_t* work);
 };
+
+/// `states` (a path of `child`) shortcut as published paths below a time fiber are (bounded by
+/// attempts, the seed given): a path the child publishes unshortened (an arm's, whose straight
+/// joint shortcuts leave its task band, which the section's waypoints restore) may take longer
+/// than the time there is.
+std::unique_ptr<PathSnapshot> shortcutForTiming(const NodePlanner& child, std::vector<std::vector<double>> states,
+                                                std::uint64_t seed, const scheduler::StopToken* stop);
 
 /// True when `node`'s only fiber axis is a time coordinate (a Projection_TimeBased edge below it).
 bool hasTimeFiber(const FibrationTree& tree, int node);

@@ -166,6 +166,15 @@ struct PlannerSettings {
   /// tree (to goal vertices drawn uniformly), not only the paths the child publishes. Not in the
   /// paper's mode.
   bool time_branches = true;
+
+  // Route novelty below a time fiber (issue 11, path-velocity decomposition; docs/DESIGN.md
+  // "Time", engine/src/time_routes.hpp). Not in the paper's mode.
+  /// The branch paths the time section search follows are the most novel of several candidates
+  /// against the routes it already tried (compared through the child's own child: the TCP path).
+  bool time_route_novelty = true;
+  /// Paths a time fiber's child publishes unshortened (an arm's) are shortcut before they are
+  /// timed: the raw ones take longer than the time there is.
+  bool time_shortcut_published = true;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
