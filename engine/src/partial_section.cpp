@@ -61,8 +61,9 @@ bool PartialSectionSearch::run() {
     VertexId vertex;
     std::size_t next;  ///< the waypoint to reach next
     double distance;   ///< of the vertex's projection to its previous waypoint
+    int attempts = 0;  ///< attempts already spent from this state towards `next`
   };
-  std::vector<Open> open{{0, 1, 0.0}};
+  std::vector<Open> open{{0, 1, 0.0, 0}};
   // Depth first along the base path: the highest waypoint index first, then the nearer state.
   auto before = [](const Open& a, const Open& b) { return a.next != b.next ? a.next < b.next : a.distance > b.distance; };
   std::vector<double> lifted(n), projected(base_space.storageSize());
@@ -76,7 +77,7 @@ bool PartialSectionSearch::run() {
     const double* from = planner.store().state(at.vertex);
     const double* waypoint = dense[at.next].data();
     const bool last_waypoint = at.next + 1 == waypoints;
-    for (int attempt = 0; attempt < settings.propagation_attempts; ++attempt) {
+    for (int attempt = at.attempts; attempt < settings.propagation_attempts; ++attempt) {
       // The first attempt lifts from the open state (the nearest IK solution), the others from
       // random seeds; a lift in collision is drawn again (up to lift_tries times): the tool axis
       // of a valid lift is one the arm can hold at that waypoint.
@@ -107,8 +108,14 @@ bool PartialSectionSearch::run() {
       if (duplicate || !map->project(end, projected.data())) continue;
       const double off = base_space.distance(projected.data(), waypoint);
       if (off > settings.restriction_accuracy || last_waypoint) continue;
-      open.push_back({last, at.next + 1, off});
+      open.push_back({last, at.next + 1, off, 0});
       std::push_heap(open.begin(), open.end(), before);
+      // First success: the state's remaining attempts wait until the search backtracks to it.
+      if (settings.first_success && attempt + 1 < settings.propagation_attempts) {
+        open.push_back({at.vertex, at.next, at.distance, attempt + 1});
+        std::push_heap(open.begin(), open.end(), before);
+        break;
+      }
     }
   }
   return planner.solved();

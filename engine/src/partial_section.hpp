@@ -17,6 +17,9 @@ struct PartialSectionSettings {
   bool steer_tool_axis = true;         ///< propagate with the tool axis steered (task_steering.hpp)
   int lift_tries = 10;                 ///< lifts drawn per attempt until one is collision-free
   double waypoint_spacing = 0.05;      ///< the child's path is followed in steps of at most this (child metric)
+  /// Move on at the first attempt that reaches the next waypoint; the state's other attempts
+  /// are kept for when the search backtracks to it (off: all attempts at once, 5x the states).
+  bool first_success = true;
 };
 
 struct PartialSectionSearch : SectionInputs {
