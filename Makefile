@@ -41,7 +41,7 @@ test-slurm: build
 # built-in task-space scenarios' 20- and 30-DoF arm solves, whose IK and steering run there through
 # the task-space unit tests; the two vertex-budget tail tests, tens of seconds of 32- and 24-DoF
 # search in Release); the concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode|PathVelocityDecomposition.SolvesAndChecks
+SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode|PathVelocityDecomposition.SolvesAndChecks|TheSeedsThatStuckSolve
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning|FallbackStall.TwoFreeRunning
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel

@@ -89,6 +89,7 @@ struct SolveOptions {
   // Issue 11, time.
   bool untimed_nearest = false, no_time_branches = false;
   bool no_time_route_novelty = false, no_time_shortcut_published = false;  // route novelty below a time fiber
+  double tcp_box_samples = 0.5, arm_root_share = 4.0;  // whole-root task-space samples, the root's share
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -176,6 +177,8 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.time_branches = !o.no_time_branches;
   settings.time_route_novelty = !o.no_time_route_novelty;
   settings.time_shortcut_published = !o.no_time_shortcut_published;
+  settings.tcp_box_samples = o.tcp_box_samples;
+  settings.arm_root_share = o.arm_root_share;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
     return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
   settings.task_rrt_mode = o.task_rrt_mode == "authors" ? engine::PlannerSettings::TaskRrtMode::Authors
@@ -405,6 +408,12 @@ int main(int argc, char** argv) {
                       "A time fiber's branch paths are drawn uniformly, not as the most novel of several against the routes tried");
   solve_cmd->add_flag("--no-time-shortcut-published", solve.no_time_shortcut_published,
                       "A time fiber times the paths its arm child publishes as they are, not shortcut");
+  solve_cmd->add_option("--tcp-box-samples", solve.tcp_box_samples,
+                        "Share of a root-over-arms' samples with every TCP uniform in its box (default 0.5; 0: restriction samples only)")
+      ->check(CLI::Range(0.0, 1.0));
+  solve_cmd->add_option("--arm-root-share", solve.arm_root_share,
+                        "Selection weight factor of a node over task-space arms (default 4; 1: the paper's criterion)")
+      ->check(CLI::PositiveNumber);
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
                         "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");
 

@@ -678,6 +678,13 @@ TEST(BuiltInTaskScenarios, VerticalMazeSolvesAndChecks) { expectSolvesAndChecks(
 
 TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecks) { expectSolvesAndChecks("mobile-manipulators", 3, 0, 60); }
 
+// The arms' partial section searches move on at their first propagation that reaches the next
+// waypoint (before, all five attempts at once: Robot3's search of seed 1 alone added 15,000
+// vertices). 8,000 vertices per tree.
+TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecksWithinEightThousandVerticesPerTree) {
+  expectSolvesAndChecks("mobile-manipulators", 1, 8000, 600);
+}
+
 TEST(TaskRrt, SolvesAnArmAtAWallAndThePathChecks) {
   const WallProblem w = wallProblem(true);
   for (auto mode : {engine::PlannerSettings::TaskRrtMode::Fair, engine::PlannerSettings::TaskRrtMode::Authors}) {

@@ -19,6 +19,7 @@
 #include "cli_run.hpp"
 #include "node_planner.hpp"
 #include "time_section.hpp"
+#include "time_routes.hpp"
 #include "test_seed.hpp"
 
 #include <algorithm>
@@ -528,6 +529,91 @@ TEST(TimeSection, AbandonsARouteBlockedForTheWholeIntervalForAnotherBranch) {
   bool south = false;
   for (const auto& q : path) south = south || q[1] < -1.0;
   EXPECT_TRUE(south);
+}
+
+// Routes are compared at equal arc-length fractions: the same line cut differently is the same
+// route, a parallel line is as far as its offset, and the most novel candidate is the far one.
+TEST(TimeRoutes, NoveltyIsTheMeanDistanceToTheNearestRouteTried) {
+  const engine::Problem p = twoGapProblem();  // node 1 is a leaf: routes are its own states
+  engine::detail::RouteMemory memory(p.tree, 1);
+  const std::vector<std::vector<double>> line{{0, 0, 0}, {4, 0, 0}};
+  const std::vector<std::vector<double>> cut{{0, 0, 0}, {1, 0, 0}, {1.5, 0, 0}, {4, 0, 0}};
+  const std::vector<std::vector<double>> north{{0, 1, 0}, {4, 1, 0}}, far{{0, -3, 0}, {4, -3, 0}};
+  EXPECT_TRUE(std::isinf(memory.novelty(memory.route(line))));
+  memory.tried(memory.route(line));
+  EXPECT_NEAR(memory.novelty(memory.route(cut)), 0.0, 1e-12);
+  EXPECT_NEAR(memory.novelty(memory.route(north)), 1.0, 1e-12);
+  EXPECT_EQ(engine::detail::mostNovel(memory, {cut, north, far, line}), 2u);
+  memory.tried(memory.route(far));
+  EXPECT_NEAR(memory.novelty(memory.route(north)), 1.0, 1e-12);  // the nearest tried counts
+  EXPECT_EQ(memory.triedCount(), 2u);
+}
+
+// With route novelty, once a section has followed one route, the next branch path takes the
+// other (both goal vertices are candidates): north tried gives south, and south tried gives north.
+TEST(TimeSection, RouteNoveltyTakesTheBranchUnlikeTheRoutesTried) {
+  const engine::Problem p = twoGapProblem();
+  const std::vector<std::shared_ptr<const collision::RobotModel>> models{sphere(0.2)};
+  auto child_motion = std::make_shared<collision::MotionValidator>(
+      std::make_shared<const collision::ValidityChecker>(sphereSpace(false), p.world,
+                                                         std::vector<collision::RobotPlacement>{{models[0], 0}}),
+      0.01);
+  engine::NodeSetup child_setup;
+  child_setup.motion = child_motion;
+  child_setup.start = {0, 0, 0};
+  child_setup.goal = std::make_shared<engine::BallGoal>(child_motion->checker().space(), std::vector<double>{4, 0, 0}, 0.05);
+  child_setup.stop_when_solved = false;
+  engine::NodePlanner child(child_setup);
+  collision::CollisionContext ctx;
+  bool reached = false;
+  child.addChain(0, {{1.2, 1.5, 0}, {2.8, 1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  child.addChain(0, {{1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  engine::NodeSetup root_setup;
+  root_setup.start = p.start;
+  root_setup.goal = std::make_shared<engine::ProblemGoal>(p);
+  const engine::PlannerSettings settings;
+  const std::uint64_t seed = fibtree::testing::testSeed(17);
+  auto side = [](const engine::PathSnapshot& path) {
+    double y = 0.0;
+    for (const auto& q : path.states) y = std::abs(q[1]) > std::abs(y) ? q[1] : y;
+    return y;
+  };
+  for (const double tried_side : {1.0, -1.0}) {
+    engine::detail::ChildBranches branches(p.tree, 0, root_setup, child, seed);
+    branches.fresh_trees = false;
+    branches.preferNovelRoutes(settings, nullptr);
+    engine::PathSnapshot tried;
+    tried.states = {{0, 0, 0}, {1.2, 1.5 * tried_side, 0}, {2.8, 1.5 * tried_side, 0}, {4, 0, 0}};
+    branches.noteTried(tried);
+    for (int k = 0; k < 4; ++k) {
+      const auto branch = branches.next(ctx, nullptr);
+      ASSERT_TRUE(branch);
+      EXPECT_LT(side(*branch) * tried_side, -1.0) << "call " << k << ", tried side " << tried_side;
+    }
+  }
+}
+
+// The two seeds the time section search left unsolved at 30 s (3 and 6: every section followed
+// the lane a moving arm fills, or a raw arm path longer than the 20 s there are) solve at one
+// thread within a vertex budget, and their paths pass the independent check.
+TEST(PathVelocityDecomposition, TheSeedsThatStuckSolveWithinAVertexBudget) {
+  const engine::Problem p = scenarios::loadFile(scenarios::resolve("path-velocity-decomposition"));
+  for (const std::uint64_t seed : {3, 6}) {
+    std::printf("[ seed     ] %llu\n", static_cast<unsigned long long>(seed));
+    engine::PlannerSettings settings;
+    settings.seed = seed;
+    settings.threads = 1;
+    settings.time_limit_s = 600;
+    settings.max_vertices = 150000;
+    const engine::Result r = engine::solve(p, settings);
+    ASSERT_EQ(r.status, engine::Status::Exact) << "seed " << seed << ": " << r.message;
+    const engine::PathCheck check = engine::checkPath(p, r.path);
+    EXPECT_TRUE(check.valid) << "seed " << seed << ": " << check.reason;
+    std::printf("seed %llu: %.2f s, %llu vertices\n", static_cast<unsigned long long>(seed), r.time_s,
+                static_cast<unsigned long long>(r.vertices));
+  }
 }
 
 // The built-in PathVelocity scenario at one thread, a fixed seed, a vertex budget (not the

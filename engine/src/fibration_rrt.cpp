@@ -20,6 +20,7 @@
 #include "search_trace.hpp"
 #include "section_search.hpp"
 #include "task_steering.hpp"
+#include "tcp_box_sampler.hpp"
 #include "time_section.hpp"
 
 namespace fibtree::engine::detail {
@@ -265,6 +266,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     } else if (!children.empty()) {
       setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings);
+      if (!settings.paper_defaults && settings.tcp_box_samples > 0.0 && TcpBoxSampler::applies(tree, i))
+        setup.sampler = std::make_shared<TcpBoxSampler>(setup.sampler, tree, i, settings.tcp_box_samples);
       addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     }
     // Timed nodes extend forwards in time within the speed limit (spec A.7.6).
@@ -297,7 +300,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   RootStallWatch root_stall(fallback_applies ? settings.fallback_stall_iterations : 0);
 
   std::vector<scheduler::WorkItem> items;
-  for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
+  for (int i = 0; i < n; ++i) {
+    items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
+    if (!settings.paper_defaults && TcpBoxSampler::applies(tree, i)) items.back().share = settings.arm_root_share;
+  }
   scheduler::Scheduler sched(items, resolved.selector);
   std::vector<WorkerState> workers(static_cast<std::size_t>(settings.threads));
   for (auto& w : workers) {

@@ -331,17 +331,19 @@ std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& c
   }
   if (goal_vertices_.empty()) return nullptr;
   const auto n = static_cast<std::size_t>(child_.space().storageSize());
-  // Route novelty: the most novel of several drawn goal vertices' tree paths; else one uniformly.
-  const int draws = novelty_settings_ ? route_candidates_ : 1;
+  // Route novelty: the most novel of several goal vertices' tree paths (all of them when there
+  // are no more than that), else one drawn uniformly.
+  const std::size_t draws = novelty_settings_ ? static_cast<std::size_t>(route_candidates_) : 1;
+  const bool all = draws > 1 && goal_vertices_.size() <= draws;
   std::vector<std::vector<std::vector<double>>> candidates;
-  for (int d = 0; d < draws; ++d) {
+  for (std::size_t d = 0; d < (all ? goal_vertices_.size() : draws); ++d) {
     std::vector<std::vector<double>> states;
-    for (VertexId v : treePath(goal_vertices_[rng_.below(goal_vertices_.size())]))
+    for (VertexId v : treePath(goal_vertices_[all ? d : rng_.below(goal_vertices_.size())]))
       states.emplace_back(store.state(v), store.state(v) + n);
     candidates.push_back(std::move(states));
   }
   const std::uint64_t seed = rng_.next();
-  return shortcutForTiming(child_, std::move(candidates[draws > 1 ? novel(candidates) : 0]), seed, stop);
+  return shortcutForTiming(child_, std::move(candidates[candidates.size() > 1 ? novel(candidates) : 0]), seed, stop);
 }
 
 TimedSteering::TimedSteering(std::shared_ptr<const Steering> inner, std::shared_ptr<const collision::MotionValidator> motion,

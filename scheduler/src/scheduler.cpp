@@ -133,8 +133,8 @@ int Scheduler::select(spaces::Rng& rng) const {
     if (!isSolved(i)) last_unsolved = i;
     const double k = static_cast<double>(state_[i].quantum_iterations.load(std::memory_order_relaxed));
     switch (selector_) {
-      case Selector::Exponential: w[i] = importance(state_[i].vertices.load(std::memory_order_relaxed), items_[i].dimension) / k; break;
-      case Selector::Uniform: w[i] = 1.0 / k; break;
+      case Selector::Exponential: w[i] = items_[i].share * importance(state_[i].vertices.load(std::memory_order_relaxed), items_[i].dimension) / k; break;
+      case Selector::Uniform: w[i] = items_[i].share / k; break;
       case Selector::LastNode: break;
     }
     total += w[i];

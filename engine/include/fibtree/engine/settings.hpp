@@ -175,6 +175,15 @@ struct PlannerSettings {
   /// Paths a time fiber's child publishes unshortened (an arm's) are shortcut before they are
   /// timed: the raw ones take longer than the time there is.
   bool time_shortcut_published = true;
+
+  // Whole-root task-space samples (issue 11, mobile-manipulators; docs/DESIGN.md "Partial
+  // fibrations", engine/src/tcp_box_sampler.hpp). Not in the paper's mode.
+  /// Share of the samples of a node over task-space arms that put every TCP uniformly in its box
+  /// (the rest are restriction samples). 0: restriction samples only.
+  double tcp_box_samples = 0.5;
+  /// The selection weight of such a node is multiplied by this (1: the paper's criterion): its
+  /// solved arms keep growing for completeness, but took two thirds of the iterations.
+  double arm_root_share = 4.0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.

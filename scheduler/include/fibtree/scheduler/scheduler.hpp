@@ -47,6 +47,9 @@ void runInArena(ArenaChoice where, int threads, const std::function<void()>& bod
 struct WorkItem {
   int parent = -1;    ///< index of the parent item, -1 for the root
   int dimension = 1;  ///< n in the importance criterion
+  /// Multiplies the item's selection weight (a node whose iterations are worth more, e.g. a root
+  /// over task-space arms once its arms are solved; 1: the paper's criterion).
+  double share = 1.0;
 };
 
 class Scheduler {
