@@ -378,6 +378,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     const bool reached = ArmSectionSearch{tree, id, planner_of(id), children, rng, ctx, &stop}.run();
     if (trace) trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
   };
+  // First success below the root only (not in the paper's mode): the root's section path is the
+  // result, and vertical-maze plans without a safety margin; its first-success path of seed 1
+  // grazed the maze between checked states (the 10x finer check caught it).
+  auto partialSection = [&](int id) {
+    PartialSectionSettings s;
+    s.first_success = !settings.paper_defaults && id != 0;
+    return s;
+  };
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     // A node over task-space arms (not itself partial) has no generic section search: its
     // straight segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
@@ -393,7 +401,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
       const bool reached = tree.kindBelow(id) == FibrationKind::Partial
-                               ? PartialSectionSearch{{tree, id, planner_of(id), *children[0], ctx, &stop}, rng}.run()
+                               ? PartialSectionSearch{{tree, id, planner_of(id), *children[0], ctx, &stop}, rng, partialSection(id)}.run()
                                : SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
