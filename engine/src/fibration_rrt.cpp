@@ -21,6 +21,7 @@
 #include "parallel_section.hpp"
 #include "section_search.hpp"
 #include "task_steering.hpp"
+#include "tcp_box_sampler.hpp"
 #include "time_section.hpp"
 
 namespace fibtree::engine::detail {
@@ -270,6 +271,8 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
         rest = std::make_shared<FiberRestHint>(tree, i, setup.start, goal_state, settings.fiber_rest_bias,
                                                settings.fiber_rest_radius);
       setup.sampler = std::make_shared<RestrictionSampler>(tree, i, children, settings, std::move(rest));
+      if (!settings.paper_defaults && settings.tcp_box_samples > 0.0 && TcpBoxSampler::applies(tree, i))
+        setup.sampler = std::make_shared<TcpBoxSampler>(setup.sampler, tree, i, settings.tcp_box_samples);
       addTaskSteering(tree, i, motion, settings.tcp_nearest, setup);
     }
     // Timed nodes extend forwards in time within the speed limit (spec A.7.6).
@@ -302,7 +305,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   RootStallWatch root_stall(fallback_applies ? settings.fallback_stall_iterations : 0);
 
   std::vector<scheduler::WorkItem> items;
-  for (int i = 0; i < n; ++i) items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
+  for (int i = 0; i < n; ++i) {
+    items.push_back({tree.node(i).parent, std::max(1, tree.node(i).space.dof())});
+    if (!settings.paper_defaults && TcpBoxSampler::applies(tree, i)) items.back().share = settings.arm_root_share;
+  }
   scheduler::Scheduler sched(items, resolved.selector);
   std::vector<WorkerState> workers(static_cast<std::size_t>(settings.threads));
   for (auto& w : workers) {
@@ -391,6 +397,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     parallel_sections->run(id, planner, ctx, &stop, trace ? &ended : nullptr);
     if (ended.ended) trace->sectionSearch(id, ended.reached, planner.vertices() - ended.added, ended.seconds);
   };
+  // First success below the root only (not in the paper's mode): the root's section path is the
+  // result, and vertical-maze plans without a safety margin; its first-success path of seed 1
+  // grazed the maze between checked states (the 10x finer check caught it).
+  auto partialSection = [&](int id) {
+    PartialSectionSettings s;
+    s.first_success = !settings.paper_defaults && id != 0;
+    return s;
+  };
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     // A node over task-space arms (not itself partial) has no generic section search: its
     // straight segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
@@ -407,7 +421,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
       const bool reached = tree.kindBelow(id) == FibrationKind::Partial
-                               ? PartialSectionSearch{{tree, id, planner_of(id), *children[0], ctx, &stop}, rng}.run()
+                               ? PartialSectionSearch{{tree, id, planner_of(id), *children[0], ctx, &stop}, rng, partialSection(id)}.run()
                                : SectionSearch{tree, id, planner_of(id), children, settings, rng, ctx, &stop}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
@@ -427,8 +441,14 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     branch_vertices[i].store(0);
     branch_busy[i].store(false);
     if (hasTimeFiber(tree, i) && !settings.paper_defaults && settings.time_branches)
-      branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[tree.node(i).children[0]],
+    {
+      const int child = tree.node(i).children[0];
+      branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[child],
                                                     spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x7b));
+      if (settings.time_route_novelty)
+        branches[i]->preferNovelRoutes(settings, tree.node(child).children.size() == 1
+                                                     ? planners[tree.node(child).children[0]].get() : nullptr);
+    }
   }
   auto timeAlternatives = [&](int id, collision::CollisionContext& ctx) {
     if (!resolved.section_search || !hasTimeFiber(tree, id) || planner_of(id).solved()) return;
@@ -437,10 +457,16 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       if (!timed_paths[id].compare_exchange_strong(k, k + 1)) continue;
       const std::size_t before = planner_of(id).vertices();
       const auto started_at = Clock::now();
-      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, child.publishedPath(k)}.run();
+      const PathSnapshot* base = child.publishedPath(k);
+      std::unique_ptr<PathSnapshot> shortened;  // what an arm child publishes unshortened, shortcut
+      if (settings.time_shortcut_published && !settings.paper_defaults && !child.setup().shortcut_published)
+        shortened = shortcutForTiming(child, base->states, spaces::streamSeed(settings.seed, k, 0x5d), &stop);
+      if (shortened) base = shortened.get();
+      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, base}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
       if (reached) return;
+      if (branches[id]) branches[id]->noteTried(*base);
     }
     // Then a path through another branch of the child's tree, while the vertices such sections
     // added stay within the node's own iterations.
@@ -453,6 +479,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       const std::size_t before = planner.vertices();
       const auto started_at = Clock::now();
       const bool reached = TimeSectionSearch{{tree, id, planner, child, ctx, &stop}, branch.get()}.run();
+      if (!reached) branches[id]->noteTried(*branch);
       branch_vertices[id].fetch_add(planner.vertices() - before);
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());

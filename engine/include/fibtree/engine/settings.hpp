@@ -183,6 +183,23 @@ struct PlannerSettings {
   // 0: off. Not in the paper's mode.
   double fiber_rest_bias = 0.5;
   double fiber_rest_radius = 0.1;
+  // Route novelty below a time fiber (issue 11, path-velocity decomposition; docs/DESIGN.md
+  // "Time", engine/src/time_routes.hpp). Not in the paper's mode.
+  /// The branch paths the time section search follows are the most novel of several candidates
+  /// against the routes it already tried (compared through the child's own child: the TCP path).
+  bool time_route_novelty = true;
+  /// Paths a time fiber's child publishes unshortened (an arm's) are shortcut before they are
+  /// timed: the raw ones take longer than the time there is.
+  bool time_shortcut_published = true;
+
+  // Whole-root task-space samples (issue 11, mobile-manipulators; docs/DESIGN.md "Partial
+  // fibrations", engine/src/tcp_box_sampler.hpp). Not in the paper's mode.
+  /// Share of the samples of a node over task-space arms that put every TCP uniformly in its box
+  /// (the rest are restriction samples). 0: restriction samples only.
+  double tcp_box_samples = 0.5;
+  /// The selection weight of such a node is multiplied by this (1: the paper's criterion): its
+  /// solved arms keep growing for completeness, but took two thirds of the iterations.
+  double arm_root_share = 4.0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
