@@ -89,7 +89,7 @@ struct SolveOptions {
   // Issue 11, time.
   bool untimed_nearest = false, no_time_branches = false;
   bool no_time_route_novelty = false, no_time_shortcut_published = false;  // route novelty below a time fiber
-  double tcp_box_samples = 0.5, arm_root_share = 4.0;  // whole-root task-space samples, the root's share
+  double tcp_box_samples = 0.0, arm_root_share = 4.0;  // whole-root task-space samples, the root's share
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -409,7 +409,7 @@ int main(int argc, char** argv) {
   solve_cmd->add_flag("--no-time-shortcut-published", solve.no_time_shortcut_published,
                       "A time fiber times the paths its arm child publishes as they are, not shortcut");
   solve_cmd->add_option("--tcp-box-samples", solve.tcp_box_samples,
-                        "Share of a root-over-arms' samples with every TCP uniform in its box (default 0.5; 0: restriction samples only)")
+                        "Share of a root-over-arms' samples with every TCP uniform in its box (default 0: restriction samples only)")
       ->check(CLI::Range(0.0, 1.0));
   solve_cmd->add_option("--arm-root-share", solve.arm_root_share,
                         "Selection weight factor of a node over task-space arms (default 4; 1: the paper's criterion)")

@@ -179,8 +179,9 @@ struct PlannerSettings {
   // Whole-root task-space samples (issue 11, mobile-manipulators; docs/DESIGN.md "Partial
   // fibrations", engine/src/tcp_box_sampler.hpp). Not in the paper's mode.
   /// Share of the samples of a node over task-space arms that put every TCP uniformly in its box
-  /// (the rest are restriction samples). 0: restriction samples only.
-  double tcp_box_samples = 0.5;
+  /// (the rest are restriction samples). 0 (the default): restriction samples only; 0.5 helped
+  /// mobile-manipulators but fixed-on-wall seed 2 then missed its 40,000-vertex budget.
+  double tcp_box_samples = 0.0;
   /// The selection weight of such a node is multiplied by this (1: the paper's criterion): its
   /// solved arms keep growing for completeness, but took two thirds of the iterations.
   double arm_root_share = 4.0;
