@@ -48,7 +48,7 @@ CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|
 # executable took minutes of CI for tests it never runs). The Release suite's
 # Makefile.TsanTargetsHoldEveryTSanTest fails when a test above lives in an executable not listed here.
 TSAN_TARGETS := fibtree cli_bad_input_test fallback_stall_test fibration_test limits_test nearest_test ompl_bridge_test \
-  parallel_test planner_test stop_token_test tails_test taskspace_test
+  parallel_section_test parallel_test planner_test stop_token_test tails_test taskspace_test
 
 # OMPL 1.5.2's QRRT never frees its bundle spaces (shared_ptr cycles inside OMPL's multilevel
 # code), and they hold the problem fibtree handed it; its FMT leaks a motion and its states

@@ -107,7 +107,9 @@ TEST(ParallelSection, FindsTheOrderABlockedRobotNeedsWhereAlgSixsFirstOrderFails
   expectValidSolution(f);
   // In the path B has reached (0,1.2) before A is past x = -1.
   for (const auto& q : f.root().path()) {
-    if (q[0] > -1.0) EXPECT_NEAR(q[3], 1.2, 1e-9);
+    if (q[0] > -1.0) {
+      EXPECT_NEAR(q[3], 1.2, 1e-9);
+    }
   }
 }
 
