@@ -39,10 +39,11 @@ test-slurm: build
 # (flat planners in 12-24 dimensions and the URDF scenarios' 30-96-DoF solves, minutes under
 # instrumentation; the URDF code itself runs there through its unit and bad-input tests; the
 # browser test's pages, whose generator runs there through the view bad-input and cap tests; the
-# built-in task-space scenarios' 20- and 30-DoF arm solves, whose IK and steering run there through
-# the task-space unit tests; the two vertex-budget tail tests, tens of seconds of 32- and 24-DoF
+# built-in task-space scenarios' 20- and 30-DoF arm solves and the one-arm wall solve (seconds in
+# Release, past its 120 s limit under ASan once the arm root's share grew), whose IK and steering run
+# there through the task-space unit tests; the forest swap and path-velocity vertex-budget solves; the two vertex-budget tail tests, tens of seconds of 32- and 24-DoF
 # search in Release); the concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode|PathVelocityDecomposition.SolvesAndChecks|TheThreeRobotForestSwap|TheSeedsThatStuckSolve
+SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode|PathVelocityDecomposition.SolvesAndChecks|TheThreeRobotForestSwap|TheSeedsThatStuckSolve|FibrationRrtSolvesAnArmAtAWall
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning|FallbackStall.TwoFreeRunning
 # The executables that hold them: the TSan build builds only these (a Debug+TSan build of every test
 # executable took minutes of CI for tests it never runs). The Release suite's
