@@ -101,6 +101,7 @@ TEST(ShortcutBudget, SolvesCountRobotChecks) {
   s.planner = engine::PlannerKind::Rrt;
   s.seed = 3;
   s.threads = 1;
+  s.time_limit_s = 300;  // the default 10 s is a clock: under ASan on a loaded machine it ran out
   const engine::Result rrt = engine::solve(problem, s);
   ASSERT_TRUE(rrt.solved());
   EXPECT_EQ(rrt.collision_link_checks, rrt.collision_checks * problem.robots.size());  // one link a disk
