@@ -10,6 +10,7 @@
 #include "fibration_rrt.hpp"
 #include "fibtree/scheduler/quantum_sizer.hpp"
 #include "node_planner.hpp"
+#include "node_planner_fixture.hpp"
 #include "fibtree/engine/path_check.hpp"
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scheduler/scheduler.hpp"
@@ -231,17 +232,7 @@ TEST(Scheduler, RunsQuantaUntilStoppedAndPassesWorkerExceptionsOn) {
 // A node planner for node `i` of `tree`, with a ball goal of the projected root goal.
 std::unique_ptr<engine::NodePlanner> makePlanner(const engine::Problem& p, const engine::FibrationTree& tree, int i,
                                                  double threshold) {
-  const auto& node = tree.node(i);
-  std::vector<collision::RobotPlacement> placements;
-  for (std::size_t r = 0; r < node.robots.size(); ++r) placements.push_back({node.robots[r].model, node.state_offsets[r]});
-  auto checker = std::make_shared<collision::ValidityChecker>(node.space, p.world, placements);
-  engine::NodeSetup setup;
-  setup.motion = std::make_shared<collision::MotionValidator>(checker);
-  setup.start = tree.projectFromRoot(i, p.start.data());
-  setup.goal = std::make_shared<engine::BallGoal>(checker->space(), tree.projectFromRoot(i, p.goal.data()), threshold);
-  setup.range = 0.2 * node.space.maxExtent();
-  setup.stop_when_solved = false;
-  return std::make_unique<engine::NodePlanner>(std::move(setup));
+  return fibtree::testing::makeNodePlanner(p, tree, i, threshold, /*stop_when_solved=*/false);
 }
 
 // ---- adaptive quantum size ------------------------------------------------------------------

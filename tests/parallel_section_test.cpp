@@ -7,6 +7,7 @@
 #include "fibtree/engine/planner.hpp"
 #include "fibtree/scenarios/loader.hpp"
 #include "node_planner.hpp"
+#include "node_planner_fixture.hpp"
 #include "parallel_section.hpp"
 #include "section_search.hpp"
 
@@ -36,17 +37,7 @@ problem:
 
 std::unique_ptr<engine::NodePlanner> makePlanner(const engine::Problem& p, const engine::FibrationTree& tree, int i,
                                                  double threshold) {
-  const auto& node = tree.node(i);
-  std::vector<collision::RobotPlacement> placements;
-  for (std::size_t r = 0; r < node.robots.size(); ++r) placements.push_back({node.robots[r].model, node.state_offsets[r]});
-  auto checker = std::make_shared<collision::ValidityChecker>(node.space, p.world, placements);
-  engine::NodeSetup setup;
-  setup.motion = std::make_shared<collision::MotionValidator>(checker);
-  setup.start = tree.projectFromRoot(i, p.start.data());
-  setup.goal = std::make_shared<engine::BallGoal>(checker->space(), tree.projectFromRoot(i, p.goal.data()), threshold);
-  setup.range = 0.2 * node.space.maxExtent();
-  setup.stop_when_solved = i != 0;
-  return std::make_unique<engine::NodePlanner>(std::move(setup));
+  return fibtree::testing::makeNodePlanner(p, tree, i, threshold, /*stop_when_solved=*/i != 0);
 }
 
 // The decomposition tree of `p` with every child solved by its straight path, in four pieces.
