@@ -164,6 +164,31 @@ TEST(Kinematics, OutOfReachFailsAndIsCounted) {
   EXPECT_LE(stats.iterations, 10u * 501u);
 }
 
+TEST(Kinematics, AnInterruptedLiftStopsBeforeItsNextRestart) {
+  // A stopping solve must not wait out ten restarts of a target out of reach: the interrupt is
+  // polled before every restart after the first, and an interrupted lift is a failed one.
+  const Arm arm = loadArm(false);
+  std::vector<double> q(7);
+  for (int polls_until_stop : {0, 3}) {
+    spaces::Rng rng(fibtree::testing::testSeed(15));
+    int polls = 0;
+    struct Countdown {
+      int* polls;
+      int limit;
+    } const countdown{&polls, polls_until_stop};
+    const auto stopAfterLimit = [](const void* p) {
+      const auto* c = static_cast<const Countdown*>(p);
+      return ++*c->polls > c->limit;
+    };
+    collision::IkStats stats;
+    EXPECT_FALSE(arm.kinematics->solve(Eigen::Vector3d(3.2, 0, 0.5), rng, q.data(), {}, &stats,
+                                       collision::Interrupt{stopAfterLimit, &countdown}));
+    EXPECT_EQ(stats.restarts, static_cast<std::uint64_t>(polls_until_stop + 1)) << polls_until_stop;
+    EXPECT_EQ(stats.failures, 1u);
+    EXPECT_EQ(polls, polls_until_stop + 1);
+  }
+}
+
 TEST(Kinematics, SameSeedSameLift) {
   const Arm arm = loadArm(true);
   std::vector<double> a(10), b(10);

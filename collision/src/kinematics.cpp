@@ -117,10 +117,11 @@ bool FrameKinematics::solveFrom(const Eigen::Vector3d& target, double* q, const 
 }
 
 bool FrameKinematics::solve(const Eigen::Vector3d& target, spaces::Rng& rng, double* q, const IkSettings& settings,
-                            IkStats* stats) const {
+                            IkStats* stats, const Interrupt& interrupt) const {
   if (stats) ++stats->lifts;
   if (target.allFinite()) {
     for (int r = 0; r < settings.restarts; ++r) {
+      if (r > 0 && interrupt()) break;
       space_.sampleUniform(rng, q);
       int steps = 0;
       const bool ok = solveFrom(target, q, settings, &steps);

@@ -59,13 +59,16 @@ std::vector<SampledArm> rootArms(const Problem& problem, bool authors) {
 }
 
 // A uniform root state whose arms are IK lifts of uniform TCP points in their boxes (10 restarts
-// each); a failed lift rejects the sample. Threading: const, counters relaxed.
+// each); a failed lift rejects the sample. The lifts poll `interrupt` between restarts: a failed
+// lift is thousands of DLS steps, and a stopped solve must not wait for them (under ASan one
+// overran a 1 s limit by 0.1 s). Threading: const, counters relaxed; `interrupt` is thread-safe.
 class TaskSpaceSampler final : public NodeSampler {
  public:
-  TaskSpaceSampler(const spaces::Space& space, std::vector<SampledArm> arms, collision::IkSettings ik)
-      : space_(space), arms_(std::move(arms)), ik_(ik) {}
+  TaskSpaceSampler(const spaces::Space& space, std::vector<SampledArm> arms, collision::IkSettings ik,
+                   collision::Interrupt interrupt)
+      : space_(space), arms_(std::move(arms)), ik_(ik), interrupt_(interrupt) {}
   void sample(spaces::Rng& rng, double* out, double* scratch) const override {
-    for (int attempt = 0; attempt < 8; ++attempt)
+    for (int attempt = 0; attempt < 8 && !interrupt_(); ++attempt)
       if (sampleOrReject(rng, out, scratch)) return;
     space_.sampleUniform(rng, out);
   }
@@ -76,7 +79,7 @@ class TaskSpaceSampler final : public NodeSampler {
       const Eigen::Vector3d target(rng.uniform(a.lo[0], a.hi[0]), rng.uniform(a.lo[1], a.hi[1]),
                                    rng.uniform(a.lo[2], a.hi[2]));
       lifts_.fetch_add(1, std::memory_order_relaxed);
-      if (!a.arm.kinematics->solve(target, rng, out + a.arm.parent_offset, ik_)) {
+      if (!a.arm.kinematics->solve(target, rng, out + a.arm.parent_offset, ik_, nullptr, interrupt_)) {
         failures_.fetch_add(1, std::memory_order_relaxed);
         return false;
       }
@@ -90,6 +93,7 @@ class TaskSpaceSampler final : public NodeSampler {
   const spaces::Space& space_;
   std::vector<SampledArm> arms_;
   collision::IkSettings ik_;
+  collision::Interrupt interrupt_;
   mutable std::atomic<std::uint64_t> lifts_{0}, failures_{0};
 };
 
@@ -153,7 +157,7 @@ void runTaskRrt(const Problem& problem, const PlannerSettings& settings, const R
   std::shared_ptr<const Steering> steering =
       std::make_shared<TaskSteering>(map, spaces::Space::realVector(box_lo, box_hi), motion, propagation);
   if (authors) steering = std::make_shared<DropFirstState>(steering, static_cast<std::size_t>(problem.space.storageSize()));
-  auto sampler = std::make_shared<TaskSpaceSampler>(motion->checker().space(), arms, collision::IkSettings{});
+  auto sampler = std::make_shared<TaskSpaceSampler>(motion->checker().space(), arms, collision::IkSettings{}, interruptOn(stop));
 
   NodeSetup setup = rootTreeSetup(problem, settings, resolved, motion);
   setup.sampler = sampler;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fibtree/collision/interrupt.hpp"
 #include "fibtree/collision/robot.hpp"
 #include "fibtree/collision/world.hpp"
 #include "fibtree/spaces/space.hpp"
@@ -25,16 +26,6 @@ bool fclShapesIntersect(const Shape& a, const Eigen::Isometry3d& pose_a, const S
 struct RobotPlacement {
   std::shared_ptr<const RobotModel> model;
   int state_offset = 0;  ///< storage index of the robot's first coordinate
-};
-
-/// Lets a long motion check end early (a Reeds-Shepp or mesh segment can take milliseconds).
-/// The collision module knows nothing of schedulers: the caller hands in a poll function and its
-/// argument (the engine passes its stop token). Polled every kInterruptStride checked states.
-struct Interrupt {
-  static constexpr int kInterruptStride = 32;
-  bool (*requested)(const void* arg) = nullptr;
-  const void* arg = nullptr;
-  bool operator()() const { return requested != nullptr && requested(arg); }
 };
 
 /// Per-thread scratch and counters. Create one per worker; never share it between threads.

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "fibtree/collision/interrupt.hpp"
 #include "fibtree/collision/robot.hpp"
 #include "fibtree/spaces/rng.hpp"
 #include "fibtree/spaces/space.hpp"
@@ -58,9 +59,11 @@ class FrameKinematics {
   /// `target`. `iterations` (optional) receives the steps taken.
   bool solveFrom(const Eigen::Vector3d& target, double* q, const IkSettings& settings, int* iterations = nullptr) const;
   /// Random restarts (seeds uniform in the space) until one converges; false when none does
-  /// (then `q` holds the last restart's end). Adds to `stats` when given.
+  /// (then `q` holds the last restart's end). Adds to `stats` when given. `interrupt` is polled
+  /// before every restart after the first: an interrupted lift is a failed one (ten restarts of
+  /// a target out of reach are 5,000 DLS steps, which a stopping solve should not wait for).
   bool solve(const Eigen::Vector3d& target, spaces::Rng& rng, double* q, const IkSettings& settings,
-             IkStats* stats = nullptr) const;
+             IkStats* stats = nullptr, const Interrupt& interrupt = {}) const;
 
  private:
   std::shared_ptr<const RobotModel> model_;
