@@ -760,6 +760,8 @@ TEST(TaskRrt, StopsWithinTheLimitWhenUnsolvable) {
   s.threads = 1;
   s.time_limit_s = 1.0;
   const engine::Result r = engine::solve(w.problem, s);
+  std::printf("unsolvable wall: stopped after %.3f s of a 1 s limit, %llu iterations\n", r.time_s,
+              static_cast<unsigned long long>(r.iterations));
   EXPECT_FALSE(r.solved());
   EXPECT_LE(r.time_s, 1.05);
   EXPECT_GT(r.iterations, 0u);
