@@ -162,6 +162,26 @@ TEST(Scheduler, GivesEqualImportanceEqualIterationsWhateverTheQuantumSize) {
   EXPECT_NEAR(iterations[1] / iterations[3], 1.0, 0.05);
 }
 
+TEST(Scheduler, UnsolvedShareMultipliesTheFrontiersWeightOnly) {
+  // Leaf 3 solved, so node 2 (its parent) and leaf 1 are the unsolved frontier and leaf 3 keeps
+  // growing. Equal importance everywhere: with a factor of 8 the unsolved nodes are drawn 8x as
+  // often as the solved one; with 1 (the paper's criterion) as often.
+  for (double factor : {1.0, 8.0}) {
+    scheduler::Scheduler s(fakeTree());
+    s.setUnsolvedShare(factor);
+    s.setVertexCount(1, 2500);  // dimension 2: 1 / (2500^(1/2) + 1)
+    s.setVertexCount(2, 2500);
+    s.setVertexCount(3, 50);    // dimension 1: 1 / (50 + 1), the same
+    ASSERT_TRUE(s.markSolved(3));
+    spaces::Rng rng(fibtree::testing::testSeed(9));
+    std::map<int, double> drawn;
+    for (int k = 0; k < 200000; ++k) ++drawn[s.select(rng)];
+    EXPECT_EQ(drawn.count(0), 0u);  // not active
+    EXPECT_NEAR(drawn[1] / drawn[3], factor, 0.05 * factor) << factor;
+    EXPECT_NEAR(drawn[2] / drawn[3], factor, 0.05 * factor) << factor;
+  }
+}
+
 TEST(Scheduler, ActivatesAParentExactlyWhenAllItsChildrenAreSolved) {
   scheduler::Scheduler s(fakeTree());
   EXPECT_TRUE(s.isActive(1));

@@ -310,6 +310,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!settings.paper_defaults && TcpBoxSampler::applies(tree, i)) items.back().share = settings.arm_root_share;
   }
   scheduler::Scheduler sched(items, resolved.selector);
+  if (!settings.paper_defaults) sched.setUnsolvedShare(settings.unsolved_share);
   std::vector<WorkerState> workers(static_cast<std::size_t>(settings.threads));
   for (auto& w : workers) {
     w.scratch.fit(max_state, max_state);

@@ -132,9 +132,10 @@ int Scheduler::select(spaces::Rng& rng) const {
     ++count;
     if (!isSolved(i)) last_unsolved = i;
     const double k = static_cast<double>(state_[i].quantum_iterations.load(std::memory_order_relaxed));
+    const double share = isSolved(i) ? items_[i].share : items_[i].share * unsolved_share_;
     switch (selector_) {
-      case Selector::Exponential: w[i] = items_[i].share * importance(state_[i].vertices.load(std::memory_order_relaxed), items_[i].dimension) / k; break;
-      case Selector::Uniform: w[i] = items_[i].share / k; break;
+      case Selector::Exponential: w[i] = share * importance(state_[i].vertices.load(std::memory_order_relaxed), items_[i].dimension) / k; break;
+      case Selector::Uniform: w[i] = share / k; break;
       case Selector::LastNode: break;
     }
     total += w[i];

@@ -201,6 +201,12 @@ struct PlannerSettings {
   /// The selection weight of such a node is multiplied by this (1: the paper's criterion): its
   /// solved arms keep growing for completeness, but took two thirds of the iterations.
   double arm_root_share = 4.0;
+
+  /// The selection weight of every unsolved node that may be expanded (the frontier: its
+  /// children are solved) is multiplied by this; 1 is the paper's criterion, which gave the one
+  /// unsolved node of airship-coordination's 16-node prioritization chain a tenth of the
+  /// iterations (docs/DESIGN.md "Search tails"). Not in the paper's mode.
+  double unsolved_share = 1.0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.

@@ -70,6 +70,12 @@ class Scheduler {
     state_[node].quantum_iterations.store(std::max<std::uint64_t>(1, k), std::memory_order_relaxed);
   }
 
+  /// Multiplies the selection weight of every selectable unsolved node (1: the paper's
+  /// criterion). Such a node is the search's frontier: all its children are solved, while its
+  /// solved relatives keep growing for completeness; in a prioritization chain of 16 nodes the
+  /// one unsolved node otherwise gets a sixteenth of the iterations. Set before run().
+  void setUnsolvedShare(double factor) { unsolved_share_ = factor; }
+
   /// Importance of a node from its vertex count and dimension.
   static double importance(std::uint64_t vertices, int dimension);
   /// Whether a node may be chosen now: active, and not a solved node with unsolved siblings.
@@ -106,6 +112,7 @@ class Scheduler {
   std::vector<std::vector<int>> children_;
   std::unique_ptr<NodeState[]> state_;
   Selector selector_;
+  double unsolved_share_ = 1.0;
   int root_ = -1;
 };
 
