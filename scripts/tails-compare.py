@@ -40,8 +40,9 @@ def quantile(values, q):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("scenarios", nargs="+")
-    ap.add_argument("--config", action="append", required=True, help="LABEL=BINARY[:flags]")
+    ap.add_argument("scenarios", nargs="*", help="(with --summarize: default, those in the file)")
+    ap.add_argument("--config", action="append", default=[],
+                    help="LABEL=BINARY[:flags] (with --summarize only LABEL counts; default, those in the file)")
     ap.add_argument("--seeds", default="1-10")
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--threads", type=int, default=1)
@@ -49,6 +50,8 @@ def main():
     ap.add_argument("--total", action="store_true", help="time_s as reported (shortcutting included)")
     ap.add_argument("--summarize", help="only print the table of this JSON-lines file (from --out)")
     args = ap.parse_args()
+    if not args.summarize and (not args.scenarios or not args.config):
+        ap.error("give the scenarios and at least one --config (or --summarize FILE)")
     configs = []
     for c in args.config:
         label, _, rest = c.partition("=")
@@ -60,6 +63,10 @@ def main():
         for line in open(args.summarize):
             row = json.loads(line)
             runs.setdefault((row["scenario"], row["config"]), []).append(row)
+        if not args.scenarios:
+            args.scenarios = list(dict.fromkeys(s for s, _ in runs))
+        if not configs:
+            configs = [(label, None, []) for label in dict.fromkeys(c for _, c in runs)]
     with tempfile.TemporaryDirectory() as tmp:
         for scenario in ([] if args.summarize else args.scenarios):
             for seed in seeds_of(args.seeds):

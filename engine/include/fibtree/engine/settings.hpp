@@ -205,8 +205,9 @@ struct PlannerSettings {
   /// The selection weight of every unsolved node that may be expanded (the frontier: its
   /// children are solved) is multiplied by this; 1 is the paper's criterion, which gave the one
   /// unsolved node of airship-coordination's 16-node prioritization chain a tenth of the
-  /// iterations (docs/DESIGN.md "Search tails"). Not in the paper's mode.
-  double unsolved_share = 1.0;
+  /// iterations (docs/DESIGN.md "Search tails"). Solved nodes keep a share (completeness).
+  /// Not in the paper's mode.
+  double unsolved_share = 16.0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
