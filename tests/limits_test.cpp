@@ -234,6 +234,9 @@ TEST(Contracts, EveryBrokenSettingIsInvalidInputNamingTheField) {
       {"perturbation_radius", [&](auto& s) { s.perturbation_radius = inf; }},
       {"side_step_depth", [](auto& s) { s.side_step_depth = -1; }},
       {"max_permutations", [](auto& s) { s.max_permutations = 0; }},
+      {"arm_root_share", [](auto& s) { s.arm_root_share = 0; }},
+      {"unsolved_share", [](auto& s) { s.unsolved_share = -1; }},
+      {"unsolved_share", [&](auto& s) { s.unsolved_share = inf; }},
   };
   for (const SettingsCase& c : cases) {
     engine::PlannerSettings settings;
