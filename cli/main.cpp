@@ -91,6 +91,7 @@ struct SolveOptions {
   // Issue 11, time.
   bool untimed_nearest = false, no_time_branches = false;
   bool no_time_route_novelty = false, no_time_shortcut_published = false;  // route novelty below a time fiber
+  bool no_time_route_walls = false, no_time_child_margins = false;
   double tcp_box_samples = 0.0, arm_root_share = 4.0;  // whole-root task-space samples, the root's share
 };
 
@@ -181,6 +182,8 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.time_branches = !o.no_time_branches;
   settings.time_route_novelty = !o.no_time_route_novelty;
   settings.time_shortcut_published = !o.no_time_shortcut_published;
+  settings.time_route_walls = !o.no_time_route_walls;
+  settings.time_child_margins = !o.no_time_child_margins;
   settings.tcp_box_samples = o.tcp_box_samples;
   settings.arm_root_share = o.arm_root_share;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
@@ -419,6 +422,10 @@ int main(int argc, char** argv) {
                       "A time fiber's branch paths are drawn uniformly, not as the most novel of several against the routes tried");
   solve_cmd->add_flag("--no-time-shortcut-published", solve.no_time_shortcut_published,
                       "A time fiber times the paths its arm child publishes as they are, not shortcut");
+  solve_cmd->add_flag("--no-time-route-walls", solve.no_time_route_walls,
+                      "A time fiber's section search times base paths that pass where an earlier section was blocked for good");
+  solve_cmd->add_flag("--no-time-child-margins", solve.no_time_child_margins,
+                      "A time fiber's child checks its robots with its own margins, not those of the node above");
   solve_cmd->add_option("--tcp-box-samples", solve.tcp_box_samples,
                         "Share of a root-over-arms' samples with every TCP uniform in its box (default 0: restriction samples only)")
       ->check(CLI::Range(0.0, 1.0));

@@ -595,6 +595,96 @@ TEST(TimeSection, RouteNoveltyTakesTheBranchUnlikeTheRoutesTried) {
   }
 }
 
+// Route walls (settings.time_route_walls): a section over the north route stalls before the
+// parked sphere with most of the interval to spare; that point becomes a wall, which bars routes
+// through the north gap (published, tree or fresh paths) but never the start or the goal, and the
+// branches then take the south route at every call.
+TEST(TimeSection, AStallWithTimeToSpareWallsOffItsRoute) {
+  const engine::Problem p = twoGapProblem();
+  const std::vector<std::shared_ptr<const collision::RobotModel>> models{sphere(0.2)};
+  auto checker = [&](bool timed) {
+    return std::make_shared<const collision::ValidityChecker>(sphereSpace(timed), p.world,
+                                                              std::vector<collision::RobotPlacement>{{models[0], 0}});
+  };
+  auto root_motion = std::make_shared<collision::MotionValidator>(checker(true), 0.01);
+  auto child_motion = std::make_shared<collision::MotionValidator>(checker(false), 0.01);
+  engine::NodeSetup child_setup;
+  child_setup.motion = child_motion;
+  child_setup.start = {0, 0, 0};
+  child_setup.goal = std::make_shared<engine::BallGoal>(child_motion->checker().space(), std::vector<double>{4, 0, 0}, 0.05);
+  child_setup.stop_when_solved = false;
+  engine::NodePlanner child(child_setup);
+  collision::CollisionContext ctx;
+  bool reached = false;
+  child.addChain(0, {{1.2, 1.5, 0}, {2.8, 1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  child.addChain(0, {{1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}}, ctx, &reached);
+  ASSERT_TRUE(reached);
+  engine::NodeSetup root_setup;
+  root_setup.motion = root_motion;
+  root_setup.start = p.start;
+  root_setup.goal = std::make_shared<engine::ProblemGoal>(p);
+  engine::NodePlanner root(root_setup);
+
+  // The north path (the published one) stalls in front of the gap (x < 2 - 0.45 - 0.2), at
+  // about 2 s of the 20, so with some 17 s to spare.
+  engine::detail::TimeSectionSearch::Stall stall;
+  ASSERT_FALSE((engine::detail::TimeSectionSearch{{p.tree, 0, root, child, ctx, nullptr}, child.solution(), {}, &stall}.run()));
+  ASSERT_EQ(stall.child_state.size(), 3u);
+  EXPECT_LT(stall.child_state[0], 1.35);
+  EXPECT_GT(stall.child_state[1], 1.0);
+  EXPECT_GT(stall.spare, 10.0);
+
+  const engine::PathSnapshot north = *child.solution();
+  const std::vector<std::vector<double>> south{{0, 0, 0}, {1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}};
+  engine::detail::ChildBranches branches(p.tree, 0, root.setup(), child, fibtree::testing::testSeed(23));
+  branches.fresh_trees = false;
+  EXPECT_FALSE(branches.noteStall(stall)) << "off by default";
+  branches.route_walls = true;
+  engine::detail::TimeSectionSearch::Stall at_start{{0.1, 0, 0}, 15.0}, at_goal{{3.9, 0.1, 0}, 15.0},
+      too_little{stall.child_state, branches.wall_spare - 0.5};
+  EXPECT_FALSE(branches.noteStall(at_start));
+  EXPECT_FALSE(branches.noteStall(at_goal));
+  EXPECT_FALSE(branches.noteStall(too_little)) << "a path that only took too long is no wall";
+  EXPECT_EQ(branches.walls(), 0u);
+  EXPECT_FALSE(branches.blocked(north.states));
+  ASSERT_TRUE(branches.noteStall(stall));
+  EXPECT_EQ(branches.walls(), 1u);
+  EXPECT_TRUE(branches.blocked(north.states));
+  EXPECT_FALSE(branches.blocked(south));
+  for (int k = 0; k < 8; ++k) {
+    const auto branch = branches.next(ctx, nullptr);
+    ASSERT_TRUE(branch);
+    EXPECT_FALSE(branches.blocked(branch->states)) << "call " << k;
+    double y = 0.0;
+    for (const auto& q : branch->states) y = std::min(y, q[1]);
+    EXPECT_LT(y, -1.0) << "call " << k << ": the south route";
+  }
+  // And the south route is timed (the section solves the node).
+  const auto branch = branches.next(ctx, nullptr);
+  ASSERT_TRUE(branch);
+  ASSERT_TRUE((engine::detail::TimeSectionSearch{{p.tree, 0, root, child, ctx, nullptr}, branch.get()}.run()));
+  const engine::PathCheck check = engine::checkPath(p, root.path());
+  EXPECT_TRUE(check.valid) << check.reason;
+}
+
+// A wall is a point: a route's clearance is its least distance to one, along its segments.
+TEST(TimeRoutes, ClearanceIsTheLeastDistanceFromTheSegmentsToAWall) {
+  const engine::Problem p = twoGapProblem();  // node 1 is a leaf: images are its own states
+  engine::detail::RouteMemory memory(p.tree, 1);
+  const std::vector<std::vector<double>> line{{0, 0, 0}, {4, 0, 0}};
+  EXPECT_TRUE(std::isinf(memory.clearance(line)));
+  memory.keepClear({0, 0, 0});
+  EXPECT_FALSE(memory.wall({0.2, 0, 0}, 0.25));
+  EXPECT_TRUE(memory.wall({0.3, 0, 0}, 0.25));
+  ASSERT_TRUE(memory.wall({2, 1, 0}, 0.25));
+  EXPECT_EQ(memory.wallCount(), 2u);
+  EXPECT_NEAR(memory.clearance(line), 0.0, 1e-12);
+  const std::vector<std::vector<double>> high{{0, 2, 0}, {4, 2, 0}}, corner{{0, 3, 0}, {2, 3, 0}, {2, 5, 0}};
+  EXPECT_NEAR(memory.clearance(high), 1.0, 1e-12);
+  EXPECT_NEAR(memory.clearance(corner), 2.0, 1e-12);
+}
+
 // The two seeds the time section search left unsolved at 30 s (3 and 6: every section followed
 // the lane a moving arm fills, or a raw arm path longer than the 20 s there are) solve at one
 // thread within a vertex budget, and their paths pass the independent check.
@@ -614,6 +704,35 @@ TEST(PathVelocityDecomposition, TheSeedsThatStuckSolveWithinAVertexBudget) {
     std::printf("seed %llu: %.2f s, %llu vertices\n", static_cast<unsigned long long>(seed), r.time_s,
                 static_cast<unsigned long long>(r.vertices));
   }
+}
+
+// Route walls and the child's margins (settings.time_route_walls, time_child_margins): seeds 3-5,
+// which took main 92,000-205,000 vertices at one thread (seed 3 unsolved in 60 s), solve within
+// 80,000 (11,099, 38,457 and 31,038 at commit time), their paths pass the independent check, and
+// without both seed 3 runs out of that budget.
+TEST(PathVelocityDecomposition, RouteWallsAndChildMarginsSolveTheSlowSeedsWithinAVertexBudget) {
+  const engine::Problem p = scenarios::loadFile(scenarios::resolve("path-velocity-decomposition"));
+  auto settingsFor = [](std::uint64_t seed) {
+    engine::PlannerSettings settings;
+    settings.seed = seed;
+    settings.threads = 1;
+    settings.time_limit_s = 600;
+    settings.max_vertices = 80000;
+    return settings;
+  };
+  for (const std::uint64_t seed : {3, 4, 5}) {
+    std::printf("[ seed     ] %llu\n", static_cast<unsigned long long>(seed));
+    const engine::Result r = engine::solve(p, settingsFor(seed));
+    ASSERT_EQ(r.status, engine::Status::Exact) << "seed " << seed << ": " << r.message;
+    const engine::PathCheck check = engine::checkPath(p, r.path);
+    EXPECT_TRUE(check.valid) << "seed " << seed << ": " << check.reason;
+    std::printf("seed %llu: %.2f s, %llu vertices\n", static_cast<unsigned long long>(seed), r.time_s,
+                static_cast<unsigned long long>(r.vertices));
+  }
+  engine::PlannerSettings off = settingsFor(3);
+  off.time_route_walls = false;
+  off.time_child_margins = false;
+  EXPECT_EQ(engine::solve(p, off).status, engine::Status::VertexLimit) << "seed 3 without walls and margins";
 }
 
 // The built-in PathVelocity scenario at one thread, a fixed seed, a vertex budget (not the

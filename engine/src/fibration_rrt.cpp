@@ -43,6 +43,26 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// How much larger the margins of the node above a time fiber's child are than the child's own:
+// margins are half a check step, a step a fraction of the robot's group extent, and the group
+// above spans time as well. The largest ratio over the child's robots (each matched to the robot
+// above that holds its first root coordinate), at least 1.
+double timeChildMarginRatio(const FibrationTree& tree, int child) {
+  const FibrationNode& node = tree.node(child);
+  const FibrationNode& above = tree.node(node.parent);
+  double ratio = 1.0;
+  for (std::size_t r = 0; r < node.robots.size(); ++r) {
+    if (node.robots[r].root_axes.empty()) continue;
+    for (std::size_t p = 0; p < above.robots.size(); ++p) {
+      const auto& axes = above.robots[p].root_axes;
+      if (std::find(axes.begin(), axes.end(), node.robots[r].root_axes[0]) == axes.end()) continue;
+      const double own = node.space.groupExtents()[r];
+      if (own > 0.0) ratio = std::max(ratio, above.space.groupExtents()[p] / own);
+    }
+  }
+  return ratio;
+}
+
 // Children before parents, so that samplers and goals can point at their children's planners.
 std::vector<int> postOrder(const FibrationTree& tree) {
   std::vector<int> order;
@@ -210,7 +230,10 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   for (int i : postOrder(tree)) {
     const FibrationNode& node = tree.node(i);
     max_state = std::max(max_state, node.space.storageSize());
-    auto checker = nodeChecker(problem, node, settings, resolved.margin_scale);
+    double margin_scale = resolved.margin_scale;
+    if (i != 0 && !settings.paper_defaults && settings.time_child_margins && hasTimeFiber(tree, node.parent))
+      margin_scale *= timeChildMarginRatio(tree, i);
+    auto checker = nodeChecker(problem, node, settings, margin_scale);
     auto motion = std::make_shared<collision::MotionValidator>(checker, settings.motion_resolution_fraction);
     std::vector<const NodePlanner*> children;
     for (int c : node.children) children.push_back(planners[c].get());
@@ -445,6 +468,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       const int child = tree.node(i).children[0];
       branches[i] = std::make_unique<ChildBranches>(tree, i, planners[i]->setup(), *planners[child],
                                                     spaces::streamSeed(settings.seed, static_cast<std::uint64_t>(i) + 1, 0x7b));
+      branches[i]->route_walls = settings.time_route_walls;
       if (settings.time_route_novelty)
         branches[i]->preferNovelRoutes(settings, tree.node(child).children.size() == 1
                                                      ? planners[tree.node(child).children[0]].get() : nullptr);
@@ -462,11 +486,21 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       if (settings.time_shortcut_published && !settings.paper_defaults && !child.setup().shortcut_published)
         shortened = shortcutForTiming(child, base->states, spaces::streamSeed(settings.seed, k, 0x5d), &stop);
       if (shortened) base = shortened.get();
-      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, base}.run();
+      // A published path that passes a wall is not timed (route walls; the child's tree keeps
+      // publishing paths along the route it found first).
+      if (branches[id] && branches[id]->blocked(base->states)) {
+        branches[id]->noteTried(*base);
+        continue;
+      }
+      TimeSectionSearch::Stall stall;
+      const bool reached = TimeSectionSearch{{tree, id, planner_of(id), child, ctx, &stop}, base, {}, &stall}.run();
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
       if (reached) return;
-      if (branches[id]) branches[id]->noteTried(*base);
+      if (branches[id]) {
+        branches[id]->noteTried(*base);
+        branches[id]->noteStall(stall);
+      }
     }
     // Then a path through another branch of the child's tree, while the vertices such sections
     // added stay within the node's own iterations.
@@ -478,8 +512,12 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (branch) {
       const std::size_t before = planner.vertices();
       const auto started_at = Clock::now();
-      const bool reached = TimeSectionSearch{{tree, id, planner, child, ctx, &stop}, branch.get()}.run();
-      if (!reached) branches[id]->noteTried(*branch);
+      TimeSectionSearch::Stall stall;
+      const bool reached = TimeSectionSearch{{tree, id, planner, child, ctx, &stop}, branch.get(), {}, &stall}.run();
+      if (!reached) {
+        branches[id]->noteTried(*branch);
+        branches[id]->noteStall(stall);
+      }
       branch_vertices[id].fetch_add(planner.vertices() - before);
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());

@@ -20,8 +20,8 @@ RouteMemory::RouteMemory(const FibrationTree& tree, int child, int points)
     : tree_(tree), child_(child), image_(tree.node(child).children.size() == 1 ? tree.node(child).children[0] : child),
       points_(std::max(2, points)) {}
 
-std::vector<std::vector<double>> RouteMemory::route(const std::vector<std::vector<double>>& path, bool of_image) const {
-  // The path's image (a heuristic: raw coordinates, Euclidean, angles not wrapped).
+// The path's image (a heuristic: raw coordinates, Euclidean, angles not wrapped).
+std::vector<std::vector<double>> RouteMemory::image(const std::vector<std::vector<double>>& path, bool of_image) const {
   std::vector<std::vector<double>> image;
   const auto size = static_cast<std::size_t>(tree_.node(image_).space.storageSize());
   for (const auto& q : path) {
@@ -32,6 +32,52 @@ std::vector<std::vector<double>> RouteMemory::route(const std::vector<std::vecto
     std::vector<double> p(size);
     if (tree_.project(image_, q.data(), p.data())) image.push_back(std::move(p));
   }
+  return image;
+}
+
+bool RouteMemory::wall(const std::vector<double>& child_state, double radius) {
+  auto point = image({child_state}, false);
+  if (point.empty()) return false;
+  for (const auto& c : clear_)
+    if (c.size() == point.front().size() && euclidean(c, point.front()) < radius) return false;
+  walls_.push_back(std::move(point.front()));
+  return true;
+}
+
+void RouteMemory::keepClear(const std::vector<double>& child_state) {
+  auto point = image({child_state}, false);
+  if (!point.empty()) clear_.push_back(std::move(point.front()));
+}
+
+double RouteMemory::clearance(const std::vector<std::vector<double>>& path, bool of_image) const {
+  double least = std::numeric_limits<double>::infinity();
+  if (walls_.empty()) return least;
+  const auto points = image(path, of_image);
+  for (const auto& w : walls_) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const auto& a = points[i];
+      const auto& b = i + 1 < points.size() ? points[i + 1] : points[i];
+      if (a.size() != w.size() || b.size() != w.size()) continue;
+      // Distance from w to the segment ab.
+      double ab2 = 0.0, dot = 0.0;
+      for (std::size_t d = 0; d < w.size(); ++d) {
+        ab2 += (b[d] - a[d]) * (b[d] - a[d]);
+        dot += (w[d] - a[d]) * (b[d] - a[d]);
+      }
+      const double f = ab2 > 0.0 ? std::clamp(dot / ab2, 0.0, 1.0) : 0.0;
+      double s = 0.0;
+      for (std::size_t d = 0; d < w.size(); ++d) {
+        const double e = a[d] + f * (b[d] - a[d]) - w[d];
+        s += e * e;
+      }
+      least = std::min(least, std::sqrt(s));
+    }
+  }
+  return least;
+}
+
+std::vector<std::vector<double>> RouteMemory::route(const std::vector<std::vector<double>>& path, bool of_image) const {
+  const std::vector<std::vector<double>> image = this->image(path, of_image);
   std::vector<std::vector<double>> out;
   if (image.empty()) return out;
   std::vector<double> cumulative{0.0};

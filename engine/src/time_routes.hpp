@@ -24,6 +24,15 @@ class RouteMemory {
   double novelty(const std::vector<std::vector<double>>& route) const;
   void tried(std::vector<std::vector<double>> route) { tried_.push_back(std::move(route)); }
   std::size_t triedCount() const { return tried_.size(); }
+  /// A wall: a state of `child` where a section was blocked for the rest of the time (kept as
+  /// its image point), unless it lies within `radius` of a point every route passes (keepClear):
+  /// such a wall would bar every route. Returns whether it was kept.
+  bool wall(const std::vector<double>& child_state, double radius);
+  /// A state of `child` every route passes (the start, the goal).
+  void keepClear(const std::vector<double>& child_state);
+  std::size_t wallCount() const { return walls_.size(); }
+  /// The least distance from a path's image (its segments) to a wall (infinite when none is known).
+  double clearance(const std::vector<std::vector<double>>& path, bool of_image = false) const;
 
  private:
   const FibrationTree& tree_;
@@ -31,6 +40,9 @@ class RouteMemory {
   int image_;  ///< the node routes are seen in: the child's only child, else the child
   int points_;
   std::vector<std::vector<std::vector<double>>> tried_;
+  std::vector<std::vector<double>> walls_;  ///< image points
+  std::vector<std::vector<double>> clear_;  ///< image points no wall may be near
+  std::vector<std::vector<double>> image(const std::vector<std::vector<double>>& path, bool of_image) const;
 };
 
 /// Of `candidates` (paths of the child), the index of the one whose route is farthest from the

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace fibtree::engine::detail {
@@ -161,6 +162,10 @@ bool TimeSectionSearch::run() {
   };
   std::vector<Open> open{{0, 0}};
   std::set<std::pair<std::size_t, long>> seen;
+  // The stall: the farthest waypoint index popped, at its earliest time.
+  std::size_t far_next = 0;
+  double far_time = std::numeric_limits<double>::infinity();
+  VertexId far_vertex = 0;
   while (!open.empty()) {
     if (stop && stop->stopRequested()) return false;
     const Open o = open.back();
@@ -168,6 +173,11 @@ bool TimeSectionSearch::run() {
     const double* here = planner.store().state(o.vertex);
     const double t_here = timeOf(space, here);
     if (!seen.insert({o.next, std::lround(std::floor(t_here / settings.wait))}).second) continue;
+    if (o.next > far_next || (o.next == far_next && t_here < far_time)) {
+      far_next = o.next;
+      far_time = t_here;
+      far_vertex = o.vertex;
+    }
     // Wait first onto the stack, so that moving on is tried first.
     if (t_here + settings.wait <= t_max) {
       target.assign(here, here + n);
@@ -200,7 +210,17 @@ bool TimeSectionSearch::run() {
       }
     }
   }
-  return planner.solved();
+  if (planner.solved()) return true;
+  if (stall) {
+    const double* here = planner.store().state(far_vertex);
+    double rest = fullSpeedTime(space, here, waypoints[far_next].data());
+    for (std::size_t k = far_next + 1; k < waypoints.size(); ++k)
+      rest += fullSpeedTime(space, waypoints[k - 1].data(), waypoints[k].data());
+    stall->spare = t_max - timeOf(space, here) - rest;
+    stall->child_state.assign(static_cast<std::size_t>(base_space.storageSize()), 0.0);
+    tree.project(child_id, here, stall->child_state.data());
+  }
+  return false;
 }
 
 ChildBranches::ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
@@ -210,9 +230,15 @@ ChildBranches::ChildBranches(const FibrationTree& tree, int node, const NodeSetu
   const spaces::Space& space = tree.node(node).space;
   std::vector<double> sample(lifted_.size());
   spaces::Rng goal_rng(0x7173);
+  // Every route starts at the start and ends in the goal: no wall near either (a wall there,
+  // where a section stalled on its own arm pose, say, would bar every route).
+  const int child_id = tree.node(node).children[0];
+  std::vector<double> child_state(static_cast<std::size_t>(tree.node(child_id).space.storageSize()));
+  if (tree.project(child_id, lifted_.data(), child_state.data())) routes_.keepClear(child_state);
   for (int k = 0; k < 16; ++k) {
     goal_->sampleGoal(goal_rng, sample.data());
     goal_time_ = std::max(goal_time_, timeOf(space, sample.data()));
+    if (k == 0 && tree.project(child_id, sample.data(), child_state.data())) routes_.keepClear(child_state);
   }
 }
 
@@ -247,6 +273,23 @@ void ChildBranches::noteTried(const PathSnapshot& path) {
   routes_.tried(std::move(route));
 }
 
+bool ChildBranches::noteStall(const TimeSectionSearch::Stall& stall) {
+  if (!route_walls || stall.child_state.empty() || stall.spare < wall_spare) return false;
+  const std::lock_guard<std::mutex> lock(routes_mutex_);
+  return routes_.wall(stall.child_state, wall_radius);
+}
+
+bool ChildBranches::blocked(const std::vector<std::vector<double>>& path, bool of_image) const {
+  if (!route_walls) return false;
+  const std::lock_guard<std::mutex> lock(routes_mutex_);
+  return routes_.clearance(path, of_image) < wall_radius;
+}
+
+std::size_t ChildBranches::walls() const {
+  const std::lock_guard<std::mutex> lock(routes_mutex_);
+  return routes_.wallCount();
+}
+
 std::size_t ChildBranches::novel(const std::vector<std::vector<std::vector<double>>>& candidates, bool of_image) const {
   const std::lock_guard<std::mutex> lock(routes_mutex_);
   return mostNovel(routes_, candidates, of_image);
@@ -265,7 +308,13 @@ std::unique_ptr<NodePlanner> ChildBranches::freshGrandchild(collision::Collision
                                                             const scheduler::StopToken* stop, std::uint64_t* work) {
   std::vector<std::unique_ptr<NodePlanner>> trees;
   std::vector<std::vector<std::vector<double>>> paths;
-  for (int c = 0; c < route_candidates_; ++c) {
+  // Route walls: up to three rounds of candidates until one keeps clear of every wall (a TCP
+  // tree is small next to the child's tree grown over it).
+  const bool walled = route_walls && walls() > 0;
+  const int rounds = walled ? 3 : 1;
+  std::vector<bool> open;
+  for (int c = 0; c < route_candidates_ * rounds; ++c) {
+    if (walled && c > 0 && c % route_candidates_ == 0 && std::find(open.begin(), open.end(), true) != open.end()) break;
     NodeSetup setup = grandchild_->setup();
     setup.budget = nullptr;
     setup.max_vertices = fresh_vertices;
@@ -282,43 +331,62 @@ std::unique_ptr<NodePlanner> ChildBranches::freshGrandchild(collision::Collision
     if (stop && stop->stopRequested()) return nullptr;
     if (!fresh->solved()) continue;
     paths.push_back(fresh->solution()->states);  // already in the routes' image
+    open.push_back(!walled || !blocked(paths.back(), true));
     trees.push_back(std::move(fresh));
   }
   if (trees.empty()) return nullptr;
+  if (std::find(open.begin(), open.end(), true) != open.end()) {  // the most novel of those clear of the walls
+    std::vector<std::size_t> index;
+    std::vector<std::vector<std::vector<double>>> clear;
+    for (std::size_t k = 0; k < trees.size(); ++k)
+      if (open[k]) {
+        index.push_back(k);
+        clear.push_back(paths[k]);
+      }
+    return std::move(trees[index[novel(clear, true)]]);
+  }
   return std::move(trees[novel(paths, true)]);
+}
+
+// A fresh tree of the child (its setup, a new seed, bounded), grown until it solves; null when
+// it does not (or on stop).
+std::unique_ptr<PathSnapshot> ChildBranches::freshPath(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
+                                                       std::uint64_t* work) {
+  const int child_id = tree_.node(node_).children[0];
+  // Route novelty: the fresh child is sampled over a fresh grandchild tree of a novel route
+  // (the child's own restriction sampling keeps every fresh child near its one grandchild path).
+  std::unique_ptr<NodePlanner> grandchild;
+  if (novelty_settings_ && grandchild_ && tree_.node(child_id).children.size() == 1)
+    grandchild = freshGrandchild(ctx, stop, work);
+  NodeSetup setup = child_.setup();
+  setup.budget = nullptr;  // a bounded, short-lived tree
+  setup.max_vertices = fresh_vertices;
+  setup.stop_when_solved = true;
+  setup.publish_alternatives = false;
+  setup.shortcut_published = true;
+  setup.shortcut_seed = rng_.next();
+  if (grandchild) {
+    setup.work_children = {grandchild.get()};
+    if (tree_.hasPartialChild(child_id))
+      setup.sampler = std::make_shared<PartialRestrictionSampler>(tree_, child_id, setup.work_children, *novelty_settings_);
+    else
+      setup.sampler = std::make_shared<RestrictionSampler>(tree_, child_id, setup.work_children, *novelty_settings_);
+  }
+  NodePlanner fresh(std::move(setup));
+  scheduler::StopToken local(stop);  // a full fresh tree stops itself only
+  spaces::Rng rng(rng_.next());
+  ExtendScratch scratch;
+  scratch.fit(child_.space().storageSize(), child_.space().storageSize());
+  while (!fresh.solved() && !local.stopRequested()) fresh.expand(256, rng, ctx, scratch, local);
+  if (work) *work += fresh.iterations();
+  if (fresh.solved()) return std::make_unique<PathSnapshot>(*fresh.solution());
+  return nullptr;
 }
 
 std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
                                                   std::uint64_t* work) {
   if (fresh_trees && calls_++ % 2 == 1) {
-    const int child_id = tree_.node(node_).children[0];
-    // Route novelty: the fresh child is sampled over a fresh grandchild tree of a novel route
-    // (the child's own restriction sampling keeps every fresh child near its one grandchild path).
-    std::unique_ptr<NodePlanner> grandchild;
-    if (novelty_settings_ && grandchild_ && tree_.node(child_id).children.size() == 1)
-      grandchild = freshGrandchild(ctx, stop, work);
-    NodeSetup setup = child_.setup();
-    setup.budget = nullptr;  // a bounded, short-lived tree
-    setup.max_vertices = fresh_vertices;
-    setup.stop_when_solved = true;
-    setup.publish_alternatives = false;
-    setup.shortcut_published = true;
-    setup.shortcut_seed = rng_.next();
-    if (grandchild) {
-      setup.work_children = {grandchild.get()};
-      if (tree_.hasPartialChild(child_id))
-        setup.sampler = std::make_shared<PartialRestrictionSampler>(tree_, child_id, setup.work_children, *novelty_settings_);
-      else
-        setup.sampler = std::make_shared<RestrictionSampler>(tree_, child_id, setup.work_children, *novelty_settings_);
-    }
-    NodePlanner fresh(std::move(setup));
-    scheduler::StopToken local(stop);  // a full fresh tree stops itself only
-    spaces::Rng rng(rng_.next());
-    ExtendScratch scratch;
-    scratch.fit(child_.space().storageSize(), child_.space().storageSize());
-    while (!fresh.solved() && !local.stopRequested()) fresh.expand(256, rng, ctx, scratch, local);
-    if (work) *work += fresh.iterations();
-    if (fresh.solved()) return std::make_unique<PathSnapshot>(*fresh.solution());
+    if (auto path = freshPath(ctx, stop, work)) return path;
     if (stop && stop->stopRequested()) return nullptr;
   }
   const TreeStore& store = child_.store();
@@ -333,7 +401,10 @@ std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& c
   const auto n = static_cast<std::size_t>(child_.space().storageSize());
   // Route novelty: the most novel of several goal vertices' tree paths (all of them when there
   // are no more than that), else one drawn uniformly.
-  const std::size_t draws = novelty_settings_ ? static_cast<std::size_t>(route_candidates_) : 1;
+  // Route walls: four times as many draws, and those that pass near a wall are dropped; when
+  // every one does, the child's tree keeps to the walled route and a fresh tree is grown instead.
+  const bool walled = route_walls && walls() > 0;
+  const std::size_t draws = (novelty_settings_ ? static_cast<std::size_t>(route_candidates_) : 1) * (walled ? 4 : 1);
   const bool all = draws > 1 && goal_vertices_.size() <= draws;
   std::vector<std::vector<std::vector<double>>> candidates;
   for (std::size_t d = 0; d < (all ? goal_vertices_.size() : draws); ++d) {
@@ -341,6 +412,16 @@ std::unique_ptr<PathSnapshot> ChildBranches::next(collision::CollisionContext& c
     for (VertexId v : treePath(goal_vertices_[all ? d : rng_.below(goal_vertices_.size())]))
       states.emplace_back(store.state(v), store.state(v) + n);
     candidates.push_back(std::move(states));
+  }
+  if (walled) {
+    std::vector<std::vector<std::vector<double>>> open;
+    for (auto& c : candidates)
+      if (!blocked(c)) open.push_back(std::move(c));
+    if (!open.empty()) candidates = std::move(open);
+    else if (fresh_trees) {
+      auto path = freshPath(ctx, stop, work);
+      if (path || (stop && stop->stopRequested())) return path;
+    }
   }
   const std::uint64_t seed = rng_.next();
   return shortcutForTiming(child_, std::move(candidates[candidates.size() > 1 ? novel(candidates) : 0]), seed, stop);

@@ -32,9 +32,19 @@ struct TimeSectionSettings {
 /// goal's configuration, reached at a goal time (the region's samples), no earlier than full
 /// speed allows. Every valid state it reaches stays in the node's tree.
 struct TimeSectionSearch : SectionInputs {
+  /// Where a failed search got stuck: the farthest it came along the path (the child state of
+  /// the last waypoint it reached, the start at worst) and the time it had to spare there, beyond
+  /// what the rest of the path takes at full speed. It waited there in every slot up to
+  /// max_time, so a large spare means the way on is blocked for the rest of the interval (a
+  /// moving obstacle filling a lane), a small one that the path took too long.
+  struct Stall {
+    std::vector<double> child_state;
+    double spare = 0.0;
+  };
   /// The base path to follow; null: the child's first solution.
   const PathSnapshot* path = nullptr;
   TimeSectionSettings settings = {};
+  Stall* stall = nullptr;  ///< out (optional), set when run() returns false after searching
 
   /// True when the node's goal was reached (the node is then solved).
   bool run();
@@ -58,6 +68,15 @@ class ChildBranches {
   void preferNovelRoutes(const PlannerSettings& settings, const NodePlanner* grandchild, int route_candidates = 4);
   /// A base path the section search followed without reaching the goal (any thread).
   void noteTried(const PathSnapshot& path);
+  /// Route walls (settings.time_route_walls): a failed section's stall with at least
+  /// `wall_spare` seconds to spare marks a wall (any thread). Returns whether it did.
+  bool noteStall(const TimeSectionSearch::Stall& stall);
+  /// Whether `path` (of the child) passes within `wall_radius` of a wall (any thread).
+  bool blocked(const std::vector<std::vector<double>>& path, bool of_image = false) const;
+  std::size_t walls() const;
+  bool route_walls = false;   ///< set before the first next()
+  double wall_spare = 4.0;    ///< s: eight wait slots and more
+  double wall_radius = 0.25;  ///< in the routes' image (PathVelocity: TCP metres; a lane is 0.8 wide)
   /// Null while no vertex of the child's tree lifts into the goal region. Every other call
   /// instead grows a fresh tree of the child (its setup, a new seed, at most `fresh_vertices`)
   /// until it solves and returns its path: one tree reaches its goal region by one route, and
@@ -87,6 +106,8 @@ class ChildBranches {
   const NodePlanner* grandchild_ = nullptr;
   int route_candidates_ = 1;
   std::vector<VertexId> treePath(VertexId goal_vertex) const;
+  std::unique_ptr<PathSnapshot> freshPath(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
+                                          std::uint64_t* work);
   std::unique_ptr<NodePlanner> freshGrandchild(collision::CollisionContext& ctx, const scheduler::StopToken* stop,
                                                std::uint64_t* work);
 };

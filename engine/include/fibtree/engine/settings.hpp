@@ -191,6 +191,15 @@ struct PlannerSettings {
   /// Paths a time fiber's child publishes unshortened (an arm's) are shortcut before they are
   /// timed: the raw ones take longer than the time there is.
   bool time_shortcut_published = true;
+  /// A section that stalls with time to spare (blocked at a point for the rest of the time, as
+  /// where a moving obstacle fills a lane) marks that point as a wall; base paths whose routes
+  /// pass near a wall are not timed: the child's tree paths give way to a fresh tree, fresh trees
+  /// are redrawn (docs/DESIGN.md, Time).
+  bool time_route_walls = true;
+  /// The child of a time fiber checks its robots grown by the margins of the node above (whose
+  /// check step spans time too, so its margins are larger): else the child's shortcut paths hug
+  /// obstacles closer than the node above may pass, at any time.
+  bool time_child_margins = true;
 
   // Whole-root task-space samples (issue 11, mobile-manipulators; docs/DESIGN.md "Partial
   // fibrations", engine/src/tcp_box_sampler.hpp). Not in the paper's mode.
