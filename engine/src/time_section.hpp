@@ -57,7 +57,8 @@ struct TimeSectionSearch : SectionInputs {
 /// the child aims at 0.1, so both routes round the pillar have such vertices) uniformly among
 /// those found so far, and returns the child's tree path to it, shortcut as published paths
 /// are. Scans at most `scan_per_call` new vertices per call. Threading: one caller of next() at
-/// a time (the child may grow meanwhile); noteTried() from any thread.
+/// a time (the child may grow meanwhile); noteTried(), noteStall(), blocked() and walls() from any
+/// thread (the route memory is behind a mutex).
 class ChildBranches {
  public:
   ChildBranches(const FibrationTree& tree, int node, const NodeSetup& node_setup, const NodePlanner& child,
