@@ -92,6 +92,7 @@ struct SolveOptions {
   bool untimed_nearest = false, no_time_branches = false;
   bool no_time_route_novelty = false, no_time_shortcut_published = false;  // route novelty below a time fiber
   double tcp_box_samples = 0.0, arm_root_share = 4.0;  // whole-root task-space samples, the root's share
+  double goal_posture_share = 1.0;                     // goal-posture schedules' share of the root's work
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -183,6 +184,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.time_shortcut_published = !o.no_time_shortcut_published;
   settings.tcp_box_samples = o.tcp_box_samples;
   settings.arm_root_share = o.arm_root_share;
+  settings.goal_posture_share = o.goal_posture_share;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
     return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
   settings.task_rrt_mode = o.task_rrt_mode == "authors" ? engine::PlannerSettings::TaskRrtMode::Authors
@@ -425,6 +427,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--arm-root-share", solve.arm_root_share,
                         "Selection weight factor of a node over task-space arms (default 4; 1: the paper's criterion)")
       ->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--goal-posture-share", solve.goal_posture_share,
+                        "Search work share of a node over task-space arms spent moving the TCPs one arm at a time towards collision-free goal postures (default 1; 0: off)")
+      ->check(CLI::NonNegativeNumber);
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
                         "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");
 

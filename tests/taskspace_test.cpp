@@ -21,6 +21,7 @@
 #include "fibtree/engine/tree_store.hpp"
 #include "fibtree/scenarios/urdf.hpp"
 #include "fixtures.hpp"
+#include "goal_postures.hpp"
 #include "task_steering.hpp"
 #include "test_seed.hpp"
 
@@ -827,4 +828,96 @@ TEST(TaskScenarioCli, BadTaskTargetsExitTwoWithOneLine) {
     EXPECT_LE(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
   }
   fs::remove_all(dir);
+}
+
+// Goal-posture schedules on the Wall (engine/src/goal_postures.hpp), driven by hand on node
+// planners built as the engine builds them (exact checkers): each attempt finds a collision-free
+// goal state, every state it adds to the root's tree is valid with its TCPs in their boxes, and
+// within a budget of attempts (not a clock) the root reaches the goal; the path re-checks.
+namespace {
+
+struct WallPlanners {
+  engine::Problem problem;
+  std::vector<std::unique_ptr<engine::NodePlanner>> arms;
+  std::unique_ptr<engine::NodePlanner> root;
+  std::vector<std::vector<double>> targets;
+};
+
+std::unique_ptr<WallPlanners> wallPlanners() {
+  auto w = std::make_unique<WallPlanners>();
+  w->problem = scenarios::loadFile(scenarios::resolve("fixed-on-wall"), scenarios::LoadOptions{});
+  const engine::Problem& p = w->problem;
+  const engine::FibrationTree& tree = p.tree;
+  auto checkerOf = [&](int i) {
+    const auto& node = tree.node(i);
+    std::vector<collision::RobotPlacement> placements;
+    for (std::size_t r = 0; r < node.robots.size(); ++r) placements.push_back({node.robots[r].model, node.state_offsets[r]});
+    return std::make_shared<collision::ValidityChecker>(node.space, p.world, placements);
+  };
+  std::vector<engine::TaskArm> arms;
+  spaces::Space boxes;
+  for (int c : tree.node(0).children) {
+    const int tcp = tree.node(c).children.at(0);
+    engine::NodeSetup setup;
+    setup.motion = std::make_shared<collision::MotionValidator>(checkerOf(c));
+    setup.start = tree.projectFromRoot(c, p.start.data());
+    setup.goal = std::make_shared<engine::BallGoal>(setup.motion->checker().space(), tree.projectFromRoot(c, p.goal.data()), 0.1);
+    setup.stop_when_solved = false;
+    w->arms.push_back(std::make_unique<engine::NodePlanner>(std::move(setup)));
+    w->targets.push_back(tree.projectFromRoot(tcp, p.goal.data()));
+    const auto map = std::dynamic_pointer_cast<const engine::TaskSpaceMap>(tree.node(tcp).partial);
+    for (const engine::TaskArm& arm : map->arms()) {
+      const int axis = tree.node(c).root_axes[static_cast<std::size_t>(arm.parent_offset)];
+      const auto& root_axes = tree.node(0).root_axes;
+      arms.push_back({arm.kinematics, static_cast<int>(std::find(root_axes.begin(), root_axes.end(), axis) - root_axes.begin())});
+    }
+    boxes.append(tree.node(tcp).space);
+  }
+  engine::NodeSetup setup;
+  setup.motion = std::make_shared<collision::MotionValidator>(checkerOf(0));
+  setup.start = p.start;
+  setup.goal = std::make_shared<engine::ProblemGoal>(p);
+  setup.steering = std::make_shared<engine::detail::TaskSteering>(std::make_shared<engine::TaskSpaceMap>(std::move(arms)), boxes,
+                                                                  setup.motion);
+  w->root = std::make_unique<engine::NodePlanner>(std::move(setup));
+  return w;
+}
+
+}  // namespace
+
+TEST(GoalPostureSchedules, ApplyToTheWallsRootOnly) {
+  const auto w = wallPlanners();
+  EXPECT_TRUE(engine::detail::GoalPostureSchedules::applies(w->problem.tree, 0, *w->root));
+  EXPECT_FALSE(engine::detail::GoalPostureSchedules::applies(w->problem.tree, w->problem.tree.node(0).children[0], *w->arms[0]));
+}
+
+TEST(GoalPostureSchedules, ReachTheWallsGoalWithinTenAttempts) {
+  const std::uint64_t seed = testing::testSeed(1);
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  const auto w = wallPlanners();
+  const engine::Problem& p = w->problem;
+  spaces::Rng rng(seed);
+  collision::CollisionContext ctx;
+  std::vector<const engine::NodePlanner*> children;
+  for (const auto& a : w->arms) children.push_back(a.get());
+  int attempts = 0, free_goals = 0;
+  for (; attempts < 10 && !w->root->solved(); ++attempts) {
+    bool free_goal = false;
+    engine::detail::GoalPostureSchedules{p.tree, 0, *w->root, children, w->targets, rng, ctx}.attempt(&free_goal);
+    free_goals += free_goal ? 1 : 0;
+  }
+  std::printf("%d attempts, %d free goal states, %zu root vertices\n", attempts, free_goals, w->root->vertices());
+  EXPECT_GE(free_goals, 1);
+  // Every root state is valid, its TCPs inside their boxes (widened by the propagation's 5 mm).
+  const auto checker = p.makeChecker();
+  std::vector<std::vector<double>> states;
+  for (std::size_t v = 0; v < w->root->vertices(); ++v) {
+    const double* q = w->root->store().state(static_cast<engine::VertexId>(v));
+    states.emplace_back(q, q + p.space.storageSize());
+    EXPECT_TRUE(checker->isValid(q, ctx)) << "root vertex " << v;
+  }
+  expectTcpsInBoxes(p, states);
+  ASSERT_TRUE(w->root->solved()) << "seed " << seed;
+  const engine::PathCheck check = engine::checkPath(p, w->root->path());
+  EXPECT_TRUE(check.valid) << check.reason;
 }

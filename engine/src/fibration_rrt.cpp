@@ -10,6 +10,7 @@
 #include "fibtree/scheduler/quantum_sizer.hpp"
 #include "fibtree/scheduler/scheduler.hpp"
 #include "arm_section.hpp"
+#include "goal_postures.hpp"
 #include "node_planner.hpp"
 #include "outcome.hpp"
 #include "partial_section.hpp"
@@ -383,6 +384,42 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     const bool reached = ArmSectionSearch{tree, id, planner_of(id), children, rng, ctx, &stop}.run();
     if (trace) trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
   };
+  // Goal-posture schedules (goal_postures.hpp; not in the paper's mode, not in deterministic
+  // rounds): one attempt whenever their link checks are within goal_posture_share of the node's
+  // own search work, the first one before the node's first quantum. One attempt at a time per node.
+  struct Postures {
+    std::vector<const NodePlanner*> children;
+    std::vector<std::vector<double>> targets;
+    std::atomic<bool> busy{false};
+    std::atomic<std::uint64_t> link_checks{0};
+  };
+  std::vector<std::unique_ptr<Postures>> postures(n);
+  for (int i = 0; i < n; ++i) {
+    if (settings.paper_defaults || settings.deterministic || !resolved.section_search ||
+        !(settings.goal_posture_share > 0.0) || !overArms(i) || !GoalPostureSchedules::applies(tree, i, *planners[i]))
+      continue;
+    postures[i] = std::make_unique<Postures>();
+    for (int c : tree.node(i).children) {
+      postures[i]->children.push_back(planners[c].get());
+      postures[i]->targets.push_back(tree.projectFromRoot(tree.node(c).children[0], problem.goal.data()));
+    }
+  }
+  auto goalPostures = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
+    Postures* p = postures[id].get();
+    if (!p) return;
+    NodePlanner& planner = planner_of(id);
+    if (planner.solved() || static_cast<double>(p->link_checks.load()) >
+                                settings.goal_posture_share * static_cast<double>(planner.ownSearchWork()))
+      return;
+    if (p->busy.exchange(true)) return;
+    const std::uint64_t checks_before = ctx.link_checks;
+    const std::size_t before = planner.vertices();
+    const auto started_at = Clock::now();
+    const bool reached = GoalPostureSchedules{tree, id, planner, p->children, p->targets, rng, ctx, &stop}.attempt();
+    p->link_checks.fetch_add(ctx.link_checks - checks_before);
+    if (trace) trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+    p->busy.store(false, std::memory_order_release);
+  };
   // Parallel nodes' section searches in slices within their work budget (parallel_section.hpp);
   // Alg. 6 run to its end in the paper's mode and in deterministic rounds.
   std::unique_ptr<ParallelSections> parallel_sections;
@@ -498,6 +535,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     sectionSearch(id, rng, w.ctx);
     timeAlternatives(id, w.ctx);
     if (overArms(id) && armSections(id)) runArmSections(id, rng, w.ctx);
+    goalPostures(id, rng, w.ctx);
     NodePlanner& planner = planner_of(id);
     PrioritizedFallback* fallback = id == 0 ? fallbackFor(planner) : nullptr;
     const bool solved_child = id != 0 && settings.fallback_shares_children && tree.node(id).parent == 0 && planner.solved();

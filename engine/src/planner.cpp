@@ -48,6 +48,7 @@ void checkSettings(const PlannerSettings& s) {
   require(s.max_permutations >= 1, "max_permutations must be >= 1");
   require(inUnit(s.block_moves), "block_moves must be in [0, 1]");
   require(inUnit(s.fiber_rest_bias), "fiber_rest_bias must be in [0, 1]");
+  require(nonNegative(s.goal_posture_share), "goal_posture_share must be a finite number >= 0");
   require(nonNegative(s.fiber_rest_radius), "fiber_rest_radius must be a finite number >= 0");
   require(!s.simplify_time_s || nonNegative(*s.simplify_time_s), "simplify_time_s must be a finite number >= 0");
   require(s.trace_interval_s > 0.0 && std::isfinite(s.trace_interval_s), "trace_interval_s must be a finite number > 0");

@@ -57,6 +57,8 @@ class TaskSteering final : public Steering {
   /// The controller alone: every iterate of one arm from q_a towards q_b (no collision checks).
   std::vector<std::vector<double>> controller(std::size_t arm, const double* q_a, const double* q_b) const;
   const PropagationSettings& settings() const { return settings_; }
+  const std::shared_ptr<const TaskSpaceMap>& map() const { return map_; }
+  const spaces::Space& boxes() const { return child_space_; }
   /// The same steering with other controller settings.
   std::shared_ptr<const TaskSteering> withSettings(const PropagationSettings& settings) const {
     return std::make_shared<TaskSteering>(map_, child_space_, motion_, settings);

@@ -201,6 +201,12 @@ struct PlannerSettings {
   /// The selection weight of such a node is multiplied by this (1: the paper's criterion): its
   /// solved arms keep growing for completeness, but took two thirds of the iterations.
   double arm_root_share = 4.0;
+  // Goal-posture schedules (issue 11, fixed-on-wall; docs/DESIGN.md "Partial fibrations",
+  // engine/src/goal_postures.hpp). Not in the paper's mode.
+  /// A node over two or more task-space arms also moves its TCPs one arm at a time towards
+  /// collision-free goal postures, with up to this share of the node's own search work (link
+  /// checks); 0: off.
+  double goal_posture_share = 1.0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
