@@ -92,7 +92,7 @@ struct SolveOptions {
   bool untimed_nearest = false, no_time_branches = false;
   bool no_time_route_novelty = false, no_time_shortcut_published = false;  // route novelty below a time fiber
   double tcp_box_samples = 0.0, arm_root_share = 4.0;  // whole-root task-space samples, the root's share
-  double goal_posture_share = 1.0;                     // goal-posture schedules' share of the root's work
+  double goal_posture_share = 4.0;                     // goal-posture schedules' share of the root's work
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -428,7 +428,7 @@ int main(int argc, char** argv) {
                         "Selection weight factor of a node over task-space arms (default 4; 1: the paper's criterion)")
       ->check(CLI::PositiveNumber);
   solve_cmd->add_option("--goal-posture-share", solve.goal_posture_share,
-                        "Search work share of a node over task-space arms spent moving the TCPs one arm at a time towards collision-free goal postures (default 1; 0: off)")
+                        "Search work share of a node over task-space arms spent moving the TCPs one arm at a time towards collision-free goal postures (default 4; 0: off)")
       ->check(CLI::NonNegativeNumber);
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
                         "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");

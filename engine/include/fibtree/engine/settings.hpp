@@ -205,8 +205,8 @@ struct PlannerSettings {
   // engine/src/goal_postures.hpp). Not in the paper's mode.
   /// A node over two or more task-space arms also moves its TCPs one arm at a time towards
   /// collision-free goal postures, with up to this share of the node's own search work (link
-  /// checks); 0: off.
-  double goal_posture_share = 1.0;
+  /// checks); 0: off. 4 solved fixed-on-wall seeds 1-10 in at most 14 s, 1 in at most 102 s.
+  double goal_posture_share = 4.0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
