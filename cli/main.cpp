@@ -94,6 +94,7 @@ struct SolveOptions {
   bool no_time_route_walls = false, no_time_child_margins = false;
   double tcp_box_samples = 0.0, arm_root_share = 4.0;  // whole-root task-space samples, the root's share
   double unsolved_share = 16.0;                        // the frontier's selection weight factor
+  double goal_posture_share = 4.0;                     // goal-posture schedules' share of the root's work
 };
 
 // When the process was started, from /proc/self/stat (field 22, clock ticks after boot), so that
@@ -188,6 +189,7 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   settings.tcp_box_samples = o.tcp_box_samples;
   settings.arm_root_share = o.arm_root_share;
   settings.unsolved_share = o.unsolved_share;
+  settings.goal_posture_share = o.goal_posture_share;
   if (o.task_rrt_mode != "fair" && o.task_rrt_mode != "authors")
     return badInput("--task-rrt-mode: unknown mode '" + o.task_rrt_mode + "' (fair, authors)");
   settings.task_rrt_mode = o.task_rrt_mode == "authors" ? engine::PlannerSettings::TaskRrtMode::Authors
@@ -437,6 +439,9 @@ int main(int argc, char** argv) {
   solve_cmd->add_option("--unsolved-share", solve.unsolved_share,
                         "Selection weight factor of the unsolved nodes that may be expanded (default 16; 1: the paper's criterion)")
       ->check(CLI::PositiveNumber);
+  solve_cmd->add_option("--goal-posture-share", solve.goal_posture_share,
+                        "Search work share of a node over task-space arms spent moving the TCPs one arm at a time towards collision-free goal postures (default 4; 0: off)")
+      ->check(CLI::NonNegativeNumber);
   solve_cmd->add_option("--task-rrt-mode", solve.task_rrt_mode,
                         "task-rrt: fair (every arm samples its TCP box; default) | authors (RRTtask as the paper ran it)");
 

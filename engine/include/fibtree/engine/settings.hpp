@@ -217,6 +217,13 @@ struct PlannerSettings {
   /// iterations (docs/DESIGN.md "Search tails"). Solved nodes keep a share (completeness).
   /// Not in the paper's mode.
   double unsolved_share = 16.0;
+
+  // Goal-posture schedules (issue 11, fixed-on-wall; docs/DESIGN.md "Partial fibrations",
+  // engine/src/goal_postures.hpp). Not in the paper's mode.
+  /// A node over two or more task-space arms also moves its TCPs one arm at a time towards
+  /// collision-free goal postures, with up to this share of the node's own search work (link
+  /// checks); 0: off. 4 solved fixed-on-wall seeds 1-10 in at most 14 s, 1 in at most 102 s.
+  double goal_posture_share = 4.0;
 };
 
 /// The defaults the optional settings fall back to when neither caller nor scenario sets them.
