@@ -25,6 +25,7 @@ engine::PlannerSettings oneThread(std::uint64_t seed) {
   s.seed = seed;
   s.time_limit_s = 600;  // budgets decide, not the clock
   s.simplify = false;
+  s.unsolved_share = 1.0;  // the paper's weights: at 16 the root alone solves the cube swap (tails_test)
   return s;
 }
 

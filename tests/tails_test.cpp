@@ -102,13 +102,15 @@ TEST(TailRemedies, SolveTheStalledAirshipSeedWithinABudgetThePapersModeCannot) {
 // no restriction around those paths gets the cubes past each other; the prioritized chain, whose
 // nodes add one cube at a time and let it move anywhere while the others follow their plans,
 // does. Within one vertex budget per tree (not the clock: the same on every machine) the paper's
-// mode and the engine without the chain stall, the engine with it solves.
+// mode and the engine without the chain stall, the engine with it solves. The frontier's share is
+// the paper's (1) throughout: at 16 the root alone solves the swap too (next test).
 TEST(PrioritizedFallback, SolvesTheCubeSwapWithinABudgetThePapersModeAndTheRootAloneCannot) {
   const engine::Problem problem = scenario("cube-robots-decomposition");
   engine::PlannerSettings s = oneThread(kCubeSwapSeed);
   s.max_vertices = 3000;  // per tree
   s.time_limit_s = 600;   // the vertex budget decides, not the clock (10-30 s on this machine)
   s.simplify = false;
+  s.unsolved_share = 1.0;
   s.paper_defaults = true;
   const engine::Result paper = engine::solve(problem, s);
   EXPECT_EQ(paper.status, engine::Status::VertexLimit) << "the paper's mode: " << engine::toString(paper.status);
@@ -127,6 +129,30 @@ TEST(PrioritizedFallback, SolvesTheCubeSwapWithinABudgetThePapersModeAndTheRootA
   std::uint64_t chain_iterations = 0;
   for (const auto& n : chained.fallback_nodes) chain_iterations += n.iterations;
   EXPECT_GT(chain_iterations, 0u);
+}
+
+// The frontier's share (settings.unsolved_share): once the cubes' leaves are solved the root is
+// the one unsolved node, and at the paper's weight it gets a fifth of the iterations while its
+// eight solved leaves keep growing. Weighted 16x, the root alone (no prioritized chain) gets the
+// cubes past each other within the budget that it cannot meet at 1 (the test above).
+TEST(UnsolvedShare, TheRootAloneSolvesTheCubeSwapWithinTheBudgetAtSixteenAndNotAtOne) {
+  const engine::Problem problem = scenario("cube-robots-decomposition");
+  engine::PlannerSettings s = oneThread(kCubeSwapSeed);
+  s.max_vertices = 3000;  // per tree
+  s.time_limit_s = 600;   // the vertex budget decides, not the clock
+  s.simplify = false;
+  s.fallback_after_iterations = 0;
+  s.fallback_stall_iterations = 0;
+  s.unsolved_share = 1.0;
+  const engine::Result paper_weight = engine::solve(problem, s);
+  EXPECT_EQ(paper_weight.status, engine::Status::VertexLimit) << engine::toString(paper_weight.status);
+  s.unsolved_share = 16.0;
+  const engine::Result frontier = engine::solve(problem, s);
+  ASSERT_TRUE(frontier.solved()) << engine::toString(frontier.status);
+  EXPECT_TRUE(frontier.fallback_nodes.empty());
+  EXPECT_TRUE(engine::checkPath(problem, frontier.path).valid);
+  std::printf("root alone: %llu iterations at 16x, %llu at 1x (vertex limit)\n",
+              static_cast<unsigned long long>(frontier.iterations), static_cast<unsigned long long>(paper_weight.iterations));
 }
 
 // Free-running workers share the leaves with the chain (run under ThreadSanitizer by make

@@ -718,6 +718,7 @@ TEST(PathVelocityDecomposition, RouteWallsAndChildMarginsSolveTheSlowSeedsWithin
     settings.threads = 1;
     settings.time_limit_s = 600;
     settings.max_vertices = 80000;
+    settings.unsolved_share = 1.0;  // the time fixes alone, at the paper's selection weights
     return settings;
   };
   for (const std::uint64_t seed : {3, 4, 5}) {
