@@ -85,6 +85,8 @@ struct SolveOptions {
   std::optional<std::uint64_t> fallback_stall;
   bool unbudgeted_sections = false;  // issue 13, drones-in-pipe
   std::optional<double> fiber_rest_bias;
+  bool no_prioritized_sections = false;  // issue 13, drones-in-pipe-prioritization
+  std::optional<std::uint64_t> prioritized_section_iterations;
   // Issue 11, task space.
   bool joint_nearest = false;
   std::string task_rrt_mode = "fair";
@@ -176,6 +178,8 @@ int runSolve(const SolveOptions& o, Clock::time_point call_start) {
   if (o.fallback_stall) settings.fallback_stall_iterations = *o.fallback_stall;
   settings.budgeted_parallel_sections = !o.unbudgeted_sections;
   if (o.fiber_rest_bias) settings.fiber_rest_bias = *o.fiber_rest_bias;
+  settings.prioritized_sections = !o.no_prioritized_sections;
+  if (o.prioritized_section_iterations) settings.prioritized_section_iterations = *o.prioritized_section_iterations;
   settings.tcp_nearest = !o.joint_nearest;
   settings.timed_nearest = !o.untimed_nearest;
   settings.time_branches = !o.no_time_branches;
@@ -409,6 +413,11 @@ int main(int argc, char** argv) {
                         "Share of the samples whose arm and yaw over a base planned below stay near the start-goal "
                         "segment (default 0.5; 0: uniform)")
       ->check(CLI::Range(0.0, 1.0));
+  solve_cmd->add_flag("--no-prioritized-sections", solve.no_prioritized_sections,
+                      "A sequential node whose section search fails does not plan its new robots along its child's "
+                      "path (tail remedy off)");
+  solve_cmd->add_option("--prioritized-section-iterations", solve.prioritized_section_iterations,
+                        "Iterations of that search (default 2000)");
   solve_cmd->add_flag("--joint-nearest", solve.joint_nearest,
                       "Task-space nodes find nearest neighbours by the joint metric, not by their TCPs");
   solve_cmd->add_flag("--untimed-nearest", solve.untimed_nearest,

@@ -1,6 +1,6 @@
 add_library(fibtree_engine src/tree_store.cpp src/nearest.cpp src/problem.cpp src/node_planner.cpp src/settings.cpp src/planner.cpp
                            src/outcome.cpp src/rrt.cpp src/path_check.cpp src/fibration_tree.cpp src/fibration_rrt.cpp src/prioritized_fallback.cpp src/partial_map.cpp src/task_steering.cpp src/task_rrt.cpp src/partial_section.cpp src/arm_section.cpp
-                           src/section_search.cpp src/parallel_section.cpp src/search_trace.cpp src/shortcut.cpp src/time_section.cpp src/time_routes.cpp src/tcp_box_sampler.cpp
+                           src/section_search.cpp src/prioritized_section.cpp src/parallel_section.cpp src/search_trace.cpp src/shortcut.cpp src/time_section.cpp src/time_routes.cpp src/tcp_box_sampler.cpp
                            src/ompl_bridge.cpp src/drrt.cpp
                            src/ompl_planner.cpp)
 add_library(fibtree::engine ALIAS fibtree_engine)

@@ -112,4 +112,6 @@ fibtree_test(hopf_test hopf_test.cpp)
 # Issue 13, forest: the rest-pose fiber hint (engine/src/fiber_rest.hpp).
 fibtree_test(fiber_rest_test fiber_rest_test.cpp)
 target_include_directories(fiber_rest_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+fibtree_test(prioritized_section_test prioritized_section_test.cpp)
+target_include_directories(prioritized_section_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 fibtree_test(broad_phase_test broad_phase_test.cpp)

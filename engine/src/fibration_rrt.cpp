@@ -14,6 +14,7 @@
 #include "outcome.hpp"
 #include "partial_section.hpp"
 #include "prioritized_fallback.hpp"
+#include "prioritized_section.hpp"
 #include "restriction.hpp"
 #include "root_restarts.hpp"
 #include "root_stall.hpp"
@@ -405,6 +406,50 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     s.first_success = !settings.paper_defaults && id != 0;
     return s;
   };
+  auto prioritizedSections = [&](int id) {
+    return settings.prioritized_sections && !settings.paper_defaults && settings.prioritized_section_iterations > 0 &&
+           PrioritizedSection::applies(tree, id);
+  };
+  auto prioritizedSettings = [&] {
+    PrioritizedSectionSettings s;
+    s.iterations = settings.prioritized_section_iterations;
+    s.hint = settings.prioritized_section_hint;
+    return s;
+  };
+  // Where Alg. 6's sequential section failed (it moves the fiber straight), the node's new robots
+  // are planned along the child's path (prioritized_section.hpp), in runs of a fixed budget: up to
+  // one per worker at a time (independent runs, the first to reach the goal solves the node), each
+  // over the next of the child's published paths, and a fresh run only while the failed ones have
+  // spent at most 4x the node's own RRT work in link checks (the RRT keeps a fifth: a base path
+  // the new robots cannot follow at all is left to the node's restriction sampling).
+  std::vector<std::atomic<int>> prioritized_running(n);
+  std::vector<std::atomic<std::uint64_t>> prioritized_spent(n), prioritized_runs(n);
+  for (int i = 0; i < n; ++i) {
+    prioritized_running[i].store(0);
+    prioritized_spent[i].store(0);
+    prioritized_runs[i].store(0);
+  }
+  auto prioritizedSection = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
+    if (!prioritizedSections(id) || !started[id].load()) return;
+    NodePlanner& planner = planner_of(id);
+    const NodePlanner& child = *planners[tree.node(id).children[0]];
+    const std::size_t paths = child.publishedPaths();
+    if (planner.solved() || paths == 0 || prioritized_spent[id].load() > 4 * planner.ownSearchWork()) return;
+    if (prioritized_running[id].fetch_add(1) >= settings.threads) {
+      prioritized_running[id].fetch_sub(1);
+      return;
+    }
+    const std::uint64_t run = prioritized_runs[id].fetch_add(1);
+    const std::size_t before = planner.vertices();
+    const auto started_at = Clock::now();
+    PrioritizedSection search{{tree, id, planner, child, ctx, &stop}, rng, prioritizedSettings()};
+    search.base_path = child.publishedPath(run % paths);
+    const std::uint64_t links = ctx.link_checks;
+    const bool reached = search.run();
+    if (!reached) prioritized_spent[id].fetch_add(ctx.link_checks - links);
+    prioritized_running[id].fetch_sub(1);
+    if (trace) trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+  };
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     // A node over task-space arms (not itself partial) has no generic section search: its
     // straight segments would leave the TCPs' task space (spec A.5.2; the authors skip it too).
@@ -415,7 +460,15 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       return;
     }
     if (parallel_sections && parallel_sections->covers(id)) return budgetedSection(id, ctx);
-    if (!started[id].exchange(true) && resolved.section_search && !tree.isLeaf(id) && !hasTimeFiber(tree, id)) {
+    // A child counts as solved (solved()) a moment before its path is published: a search
+    // started in between found no path and was spent (2 threads, drones-in-pipe-prioritization).
+    auto published = [&] {
+      for (int c : tree.node(id).children)
+        if (!planners[c]->solution()) return false;
+      return true;
+    };
+    if (resolved.section_search && !tree.isLeaf(id) && !hasTimeFiber(tree, id) && published() &&
+        !started[id].exchange(true)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
       const std::size_t before = planner_of(id).vertices();
@@ -426,6 +479,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
       if (trace)
         trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
     }
+    prioritizedSection(id, rng, ctx);
   };
   // A time fiber's section search follows each new path its child publishes (alternatives
   // included): a base path that cannot be timed around the moving obstacles is common, and

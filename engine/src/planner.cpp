@@ -49,6 +49,7 @@ void checkSettings(const PlannerSettings& s) {
   require(inUnit(s.block_moves), "block_moves must be in [0, 1]");
   require(inUnit(s.fiber_rest_bias), "fiber_rest_bias must be in [0, 1]");
   require(nonNegative(s.fiber_rest_radius), "fiber_rest_radius must be a finite number >= 0");
+  require(inUnit(s.prioritized_section_hint), "prioritized_section_hint must be in [0, 1]");
   require(!s.simplify_time_s || nonNegative(*s.simplify_time_s), "simplify_time_s must be a finite number >= 0");
   require(s.trace_interval_s > 0.0 && std::isfinite(s.trace_interval_s), "trace_interval_s must be a finite number > 0");
   require(s.drrt_roadmap_time_s > 0.0 && std::isfinite(s.drrt_roadmap_time_s),

@@ -183,6 +183,15 @@ struct PlannerSettings {
   // 0: off. Not in the paper's mode.
   double fiber_rest_bias = 0.5;
   double fiber_rest_radius = 0.1;
+  // Prioritized sequential sections (issue 13, drones-in-pipe-prioritization; docs/DESIGN.md
+  // "Search tails", engine/src/prioritized_section.hpp): when Alg. 6's sequential section search
+  // of a node fails, the node's new robots are planned along its child's path (an RRT over the
+  // progress along that path, never going back, and the new robots' coordinates) for up to
+  // `prioritized_section_iterations` iterations, drawn near the child's values with probability
+  // `prioritized_section_hint`. Off: Alg. 6 only. Not in the paper's mode.
+  bool prioritized_sections = true;
+  std::uint64_t prioritized_section_iterations = 2000;
+  double prioritized_section_hint = 0.5;
   // Route novelty below a time fiber (issue 11, path-velocity decomposition; docs/DESIGN.md
   // "Time", engine/src/time_routes.hpp). Not in the paper's mode.
   /// The branch paths the time section search follows are the most novel of several candidates
