@@ -237,6 +237,9 @@ TEST(Contracts, EveryBrokenSettingIsInvalidInputNamingTheField) {
       {"arm_root_share", [](auto& s) { s.arm_root_share = 0; }},
       {"unsolved_share", [](auto& s) { s.unsolved_share = -1; }},
       {"unsolved_share", [&](auto& s) { s.unsolved_share = inf; }},
+      {"prioritized_section_iterations", [](auto& s) { s.prioritized_section_iterations = 0; }},
+      {"prioritized_section_hint", [](auto& s) { s.prioritized_section_hint = 1.5; }},
+      {"goal_posture_share", [](auto& s) { s.goal_posture_share = -1; }},
   };
   for (const SettingsCase& c : cases) {
     engine::PlannerSettings settings;

@@ -51,6 +51,7 @@ void checkSettings(const PlannerSettings& s) {
   require(nonNegative(s.goal_posture_share), "goal_posture_share must be a finite number >= 0");
   require(nonNegative(s.fiber_rest_radius), "fiber_rest_radius must be a finite number >= 0");
   require(inUnit(s.prioritized_section_hint), "prioritized_section_hint must be in [0, 1]");
+  require(s.prioritized_section_iterations >= 1, "prioritized_section_iterations must be >= 1");
   require(!s.simplify_time_s || nonNegative(*s.simplify_time_s), "simplify_time_s must be a finite number >= 0");
   require(s.arm_root_share > 0.0 && std::isfinite(s.arm_root_share), "arm_root_share must be a finite number > 0");
   require(s.unsolved_share > 0.0 && std::isfinite(s.unsolved_share), "unsolved_share must be a finite number > 0");
