@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -656,9 +657,11 @@ void expectTcpsInBoxes(const engine::Problem& p, const std::vector<std::vector<d
 
 // Fibration-RRT at one thread on built-in `name`: solved within `max_vertices` per tree (0: no
 // bound) and `limit` seconds, with a path that re-checks and keeps every TCP in its box.
-void expectSolvesAndChecks(const std::string& name, std::uint64_t seed, std::size_t max_vertices, double limit) {
+void expectSolvesAndChecks(const std::string& name, std::uint64_t seed, std::size_t max_vertices, double limit,
+                           const std::function<void(engine::PlannerSettings&)>& adjust = {}) {
   const engine::Problem p = scenarios::loadFile(scenarios::resolve(name), scenarios::LoadOptions{});
   engine::PlannerSettings s;
+  if (adjust) adjust(s);
   s.seed = seed;
   s.threads = 1;
   s.time_limit_s = limit;
@@ -706,9 +709,15 @@ TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecks) { expectSolvesAndC
 
 // The arms' partial section searches move on at their first propagation that reaches the next
 // waypoint (before, all five attempts at once: Robot3's search of seed 1 alone added 15,000
-// vertices). 8,000 vertices per tree.
+// vertices). 8,000 vertices per tree, the section searches measured alone: the goal-posture
+// schedules keep their states in the root's tree and the frontier's share grows the root faster
+// than its arms (with both, seed 1's root holds 8,192 vertices after 406 iterations and solves
+// in 0.4-1 s without the bound).
 TEST(BuiltInTaskScenarios, MobileManipulatorsSolvesAndChecksWithinEightThousandVerticesPerTree) {
-  expectSolvesAndChecks("mobile-manipulators", 1, 8000, 600);
+  expectSolvesAndChecks("mobile-manipulators", 1, 8000, 600, [](engine::PlannerSettings& s) {
+    s.goal_posture_share = 0.0;
+    s.unsolved_share = 1.0;
+  });
 }
 
 TEST(TaskRrt, SolvesAnArmAtAWallAndThePathChecks) {
