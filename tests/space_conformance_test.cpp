@@ -149,6 +149,36 @@ std::vector<NamedSpace> allSpacesWithCars() {
 
 // A Geodesic solves its cars' curves once; its points and displacements must be the space's own,
 // bit for bit (motion checks and the path re-check use it, and a seed must keep its search).
+TEST(Space, InterpolationAtOneIsTheEndBitForBit) {
+  // a + (b - a) misses b by an ulp for many pairs: from x = 1.44076716334540 to a goal on the bound
+  // x = -1.5 it gives -1.5000000000000002, out of bounds (an airship path failed its re-check so).
+  const unsigned seed = fibtree::testing::testSeed();
+  Rng rng(seed);
+  for (const NamedSpace& named : allSpacesWithCars()) {
+    const Space& space = named.space;
+    const int n = space.storageSize();
+    std::vector<double> a(n), b(n), got(n);
+    fibtree::spaces::Geodesic geodesic;
+    for (int trial = 0; trial < 300; ++trial) {
+      space.sampleUniform(rng, a.data());
+      space.sampleUniform(rng, b.data());
+      space.interpolate(a.data(), b.data(), 1.0, got.data());
+      ASSERT_EQ(got, b) << named.name << " seed " << seed;
+      geodesic.reset(space, a.data(), b.data());
+      geodesic.point(1.0, got.data());
+      ASSERT_EQ(got, b) << named.name << " seed " << seed;
+    }
+  }
+  const std::vector<double> lower{-1.5}, upper{1.5};
+  const Space line = Space::realVector(lower, upper);
+  const double from = 1.4407671633454047, to = -1.5;
+  ASSERT_NE(from + (to - from), to);  // the pair this test is about
+  double end = 0.0;
+  line.interpolate(&from, &to, 1.0, &end);
+  EXPECT_EQ(end, to);
+  EXPECT_TRUE(line.satisfiesBounds(&end));
+}
+
 TEST(Space, GeodesicIsInterpolateBitForBit) {
   const unsigned seed = fibtree::testing::testSeed();
   Rng rng(seed);

@@ -469,6 +469,12 @@ void Space::interpolate(const double* a, const double* b, double t, double* out)
 
 void Space::interpolateAlong(const double* a, const double* b, double t, const detail::Curve* curves,
                              double* out) const {
+  // The ends exactly, as the other components return them: a + (b - a) can miss b by an ulp, which
+  // puts a goal on a bound (airship-coordination's x = -1.5) out of bounds at t = 1.
+  if (t >= 1.0) {
+    std::copy(b, b + storage_, out);
+    return;
+  }
   if (all_real_) {
     for (int i = 0; i < storage_; ++i) out[i] = a[i] + t * (b[i] - a[i]);
     return;
