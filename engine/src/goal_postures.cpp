@@ -55,6 +55,21 @@ bool GoalPostureSchedules::findGoalState(std::vector<double>& goal) {
   return false;
 }
 
+// The schedules move the arms past each other within centimetres, and the Wall plans without a
+// safety margin (its start and goal lie within it), so a segment checked at the planner's
+// resolution can graze between its checked states: seed 4's path failed the 10x re-check (robot 0
+// hits robot 1 at 0.56 of a segment). Schedule segments are checked 10x finer, as checkPath does.
+bool GoalPostureSchedules::clearAtTenTimesTheResolution(const double* a, const double* b) const {
+  const collision::MotionValidator& motion = planner.motion();
+  const int steps = 10 * motion.segmentCount(a, b, ctx);
+  std::vector<double> q(static_cast<std::size_t>(planner.space().storageSize()));
+  for (int i = 1; i <= steps; ++i) {
+    planner.space().interpolate(a, b, static_cast<double>(i) / steps, q.data());
+    if (!motion.checker().isValid(q.data(), ctx)) return false;
+  }
+  return true;
+}
+
 bool GoalPostureSchedules::follow(const std::vector<double>& goal, const std::vector<Phase>& phases) {
   const TaskSteering* base = taskSteering(planner);
   PropagationSettings propagation = base->settings();
@@ -107,7 +122,14 @@ bool GoalPostureSchedules::follow(const std::vector<double>& goal, const std::ve
         steering->steer(current, target.data(), ctx, chain);
         if (chain.empty()) continue;
         std::vector<std::vector<double>> states;
-        for (std::size_t k = 0; k * n < chain.size(); ++k) states.emplace_back(chain.begin() + k * n, chain.begin() + (k + 1) * n);
+        const double* previous = current;
+        for (std::size_t k = 0; k * n < chain.size(); ++k) {
+          const double* q = chain.data() + k * n;
+          if (!clearAtTenTimesTheResolution(previous, q)) break;
+          states.emplace_back(q, q + n);
+          previous = states.back().data();
+        }
+        if (states.empty()) continue;
         bool reached = false;
         const VertexId last = planner.addChain(at, states, ctx, &reached, nullptr, stop);
         if (reached) return true;

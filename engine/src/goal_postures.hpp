@@ -65,6 +65,8 @@ struct GoalPostureSchedules {
     std::vector<double> tcp;
   };
   bool follow(const std::vector<double>& goal, const std::vector<Phase>& phases);
+  /// Whether the segment a-b is valid at 10x the planner's resolution (as checkPath checks it).
+  bool clearAtTenTimesTheResolution(const double* a, const double* b) const;
 };
 
 }  // namespace fibtree::engine::detail
