@@ -471,48 +471,63 @@ engine::Problem twoGapProblem() {
   return p;
 }
 
+// twoGapProblem() with the motion validators of its timed root and untimed child, and a child
+// planner whose tree holds both routes to the goal: the north one first (the published path),
+// then the south one. Trees built by hand, so the first path is the blocked one.
+struct TwoGapRoutes {
+  engine::Problem p = twoGapProblem();
+  std::shared_ptr<collision::MotionValidator> root_motion, child_motion;
+  std::unique_ptr<engine::NodePlanner> child;
+  collision::CollisionContext ctx;
+
+  engine::NodeSetup rootSetup() const {
+    engine::NodeSetup s;
+    s.motion = root_motion;
+    s.start = p.start;
+    s.goal = std::make_shared<engine::ProblemGoal>(p);
+    return s;
+  }
+};
+
+void buildTwoGapRoutes(TwoGapRoutes& r) {
+  const std::vector<std::shared_ptr<const collision::RobotModel>> models{sphere(0.2)};
+  auto checker = [&](bool timed) {
+    return std::make_shared<const collision::ValidityChecker>(sphereSpace(timed), r.p.world,
+                                                              std::vector<collision::RobotPlacement>{{models[0], 0}});
+  };
+  r.root_motion = std::make_shared<collision::MotionValidator>(checker(true), 0.01);
+  r.child_motion = std::make_shared<collision::MotionValidator>(checker(false), 0.01);
+  engine::NodeSetup child_setup;
+  child_setup.motion = r.child_motion;
+  child_setup.start = {0, 0, 0};
+  child_setup.goal = std::make_shared<engine::BallGoal>(r.child_motion->checker().space(), std::vector<double>{4, 0, 0}, 0.05);
+  child_setup.stop_when_solved = false;
+  r.child = std::make_unique<engine::NodePlanner>(child_setup);
+  bool reached = false;
+  r.child->addChain(0, {{1.2, 1.5, 0}, {2.8, 1.5, 0}, {4, 0, 0}}, r.ctx, &reached);
+  ASSERT_TRUE(reached);
+  r.child->addChain(0, {{1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}}, r.ctx, &reached);
+  ASSERT_TRUE(reached);
+  ASSERT_EQ(r.child->publishedPaths(), 1u);
+  ASSERT_GT(r.child->solution()->states[1][1], 1.0);  // the first path is the north one
+}
+
 }  // namespace
 
 // The child's first path goes through the north gap, which the parked sphere blocks at every
 // time: no timing of it works, and the time section must take the other branch of the child's
 // tree (the south gap). Trees built by hand, so the first path is the blocked one.
 TEST(TimeSection, AbandonsARouteBlockedForTheWholeIntervalForAnotherBranch) {
-  const engine::Problem p = twoGapProblem();
-  const std::vector<std::shared_ptr<const collision::RobotModel>> models{sphere(0.2)};
-  auto checker = [&](bool timed) {
-    return std::make_shared<const collision::ValidityChecker>(sphereSpace(timed), p.world,
-                                                              std::vector<collision::RobotPlacement>{{models[0], 0}});
-  };
-  auto root_motion = std::make_shared<collision::MotionValidator>(checker(true), 0.01);
-  auto child_motion = std::make_shared<collision::MotionValidator>(checker(false), 0.01);
-  engine::NodeSetup child_setup;
-  child_setup.motion = child_motion;
-  child_setup.start = {0, 0, 0};
-  child_setup.goal = std::make_shared<engine::BallGoal>(child_motion->checker().space(), std::vector<double>{4, 0, 0}, 0.05);
-  child_setup.stop_when_solved = false;
-  engine::NodePlanner child(child_setup);
-  collision::CollisionContext ctx;
-  bool reached = false;
-  // The north route first (the published path), then the south one: two branches of the tree.
-  child.addChain(0, {{1.2, 1.5, 0}, {2.8, 1.5, 0}, {4, 0, 0}}, ctx, &reached);
-  ASSERT_TRUE(reached);
-  child.addChain(0, {{1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}}, ctx, &reached);
-  ASSERT_TRUE(reached);
-  ASSERT_EQ(child.publishedPaths(), 1u);
-  ASSERT_GT(child.solution()->states[1][1], 1.0);  // the first path is the north one
-
-  auto root_setup = [&] {
-    engine::NodeSetup s;
-    s.motion = root_motion;
-    s.start = p.start;
-    s.goal = std::make_shared<engine::ProblemGoal>(p);
-    return s;
-  };
+  TwoGapRoutes routes;
+  ASSERT_NO_FATAL_FAILURE(buildTwoGapRoutes(routes));
+  const engine::Problem& p = routes.p;
+  engine::NodePlanner& child = *routes.child;
+  collision::CollisionContext& ctx = routes.ctx;
   {  // the published path alone: every timing meets the parked sphere
-    engine::NodePlanner root(root_setup());
+    engine::NodePlanner root(routes.rootSetup());
     EXPECT_FALSE((engine::detail::TimeSectionSearch{{p.tree, 0, root, child, ctx, nullptr}, child.solution()}.run()));
   }
-  engine::NodePlanner root(root_setup());
+  engine::NodePlanner root(routes.rootSetup());
   engine::detail::ChildBranches branches(p.tree, 0, root.setup(), child, fibtree::testing::testSeed(11));
   branches.fresh_trees = false;  // the hand-built tree's branches only
   bool solved = false;
@@ -600,31 +615,12 @@ TEST(TimeSection, RouteNoveltyTakesTheBranchUnlikeTheRoutesTried) {
 // through the north gap (published, tree or fresh paths) but never the start or the goal, and the
 // branches then take the south route at every call.
 TEST(TimeSection, AStallWithTimeToSpareWallsOffItsRoute) {
-  const engine::Problem p = twoGapProblem();
-  const std::vector<std::shared_ptr<const collision::RobotModel>> models{sphere(0.2)};
-  auto checker = [&](bool timed) {
-    return std::make_shared<const collision::ValidityChecker>(sphereSpace(timed), p.world,
-                                                              std::vector<collision::RobotPlacement>{{models[0], 0}});
-  };
-  auto root_motion = std::make_shared<collision::MotionValidator>(checker(true), 0.01);
-  auto child_motion = std::make_shared<collision::MotionValidator>(checker(false), 0.01);
-  engine::NodeSetup child_setup;
-  child_setup.motion = child_motion;
-  child_setup.start = {0, 0, 0};
-  child_setup.goal = std::make_shared<engine::BallGoal>(child_motion->checker().space(), std::vector<double>{4, 0, 0}, 0.05);
-  child_setup.stop_when_solved = false;
-  engine::NodePlanner child(child_setup);
-  collision::CollisionContext ctx;
-  bool reached = false;
-  child.addChain(0, {{1.2, 1.5, 0}, {2.8, 1.5, 0}, {4, 0, 0}}, ctx, &reached);
-  ASSERT_TRUE(reached);
-  child.addChain(0, {{1.2, -1.5, 0}, {2.8, -1.5, 0}, {4, 0, 0}}, ctx, &reached);
-  ASSERT_TRUE(reached);
-  engine::NodeSetup root_setup;
-  root_setup.motion = root_motion;
-  root_setup.start = p.start;
-  root_setup.goal = std::make_shared<engine::ProblemGoal>(p);
-  engine::NodePlanner root(root_setup);
+  TwoGapRoutes routes;
+  ASSERT_NO_FATAL_FAILURE(buildTwoGapRoutes(routes));
+  const engine::Problem& p = routes.p;
+  engine::NodePlanner& child = *routes.child;
+  collision::CollisionContext& ctx = routes.ctx;
+  engine::NodePlanner root(routes.rootSetup());
 
   // The north path (the published one) stalls in front of the gap (x < 2 - 0.45 - 0.2), at
   // about 2 s of the 20, so with some 17 s to spare.
