@@ -467,10 +467,11 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     s.first_success = !settings.paper_defaults && id != 0;
     return s;
   };
-  auto prioritizedSections = [&](int id) {
-    return settings.prioritized_sections && !settings.paper_defaults && settings.prioritized_section_iterations > 0 &&
-           PrioritizedSection::applies(tree, id);
-  };
+  // Where the search applies, decided once: the check walks the node's robots and fiber axes,
+  // and the question is asked at every section-search call.
+  std::vector<char> prioritized_applies(n, 0);
+  if (settings.prioritized_sections && !settings.paper_defaults)
+    for (int i = 0; i < n; ++i) prioritized_applies[i] = PrioritizedSection::applies(tree, i);
   auto prioritizedSettings = [&] {
     PrioritizedSectionSettings s;
     s.iterations = settings.prioritized_section_iterations;
@@ -491,7 +492,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     prioritized_runs[i].store(0);
   }
   auto prioritizedSection = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
-    if (!prioritizedSections(id) || !started[id].load()) return;
+    if (!prioritized_applies[id] || !started[id].load()) return;
     NodePlanner& planner = planner_of(id);
     const NodePlanner& child = *planners[tree.node(id).children[0]];
     const std::size_t paths = child.publishedPaths();
@@ -528,7 +529,7 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
         if (!planners[c]->solution()) return false;
       return true;
     };
-    if (resolved.section_search && !tree.isLeaf(id) && !hasTimeFiber(tree, id) && published() &&
+    if (resolved.section_search && !tree.isLeaf(id) && !hasTimeFiber(tree, id) && !started[id].load() && published() &&
         !started[id].exchange(true)) {
       std::vector<const NodePlanner*> children;
       for (int c : tree.node(id).children) children.push_back(planners[c].get());
