@@ -562,7 +562,8 @@ std::string limitsNote(const BenchOptions& o, std::size_t jobs, std::size_t mine
     s << "Campaign run counts replaced by " << *o.campaign_runs << " runs per planner (--runs).\n";
   if (o.shard_count > 1)
     s << "Shard " << o.shard_index << "/" << o.shard_count << ": " << mine << " of " << jobs
-      << " runs (those whose index is " << (o.shard_index - 1) << " modulo " << o.shard_count << ").\n";
+      << " runs (the rounds, one run of every planner each, whose index is " << (o.shard_index - 1) << " modulo "
+      << o.shard_count << ").\n";
   return s.str();
 }
 
@@ -703,15 +704,20 @@ int runBench(const BenchOptions& options) {
   }
 
   // The run list: per entry, run k of every planner before run k + 1 of any (drift in machine load
-  // then hits all alike). Seeds depend on the run only, so any slicing gives the same runs.
+  // then hits all alike). Seeds depend on the run only, so any slicing gives the same runs. Shards
+  // are dealt whole rounds (one entry's run k of every planner), so each shard runs every planner
+  // alike: dealing single runs would give all of one planner to one shard whenever the shard
+  // count divides the planner count.
   std::vector<Job> jobs;
-  for (std::size_t e = 0; e < entries.size(); ++e)
-    for (int k = 0; k < entries[e].runs; ++k)
-      for (std::size_t p = 0; p < entries[e].planners.size(); ++p)
-        jobs.push_back({e, p, k, options.seed + static_cast<std::uint64_t>(k)});
   std::vector<std::size_t> mine;
-  for (std::size_t j = 0; j < jobs.size(); ++j)
-    if (static_cast<int>(j % static_cast<std::size_t>(options.shard_count)) == options.shard_index - 1) mine.push_back(j);
+  std::size_t round = 0;
+  for (std::size_t e = 0; e < entries.size(); ++e)
+    for (int k = 0; k < entries[e].runs; ++k, ++round)
+      for (std::size_t p = 0; p < entries[e].planners.size(); ++p) {
+        if (static_cast<int>(round % static_cast<std::size_t>(options.shard_count)) == options.shard_index - 1)
+          mine.push_back(jobs.size());
+        jobs.push_back({e, p, k, options.seed + static_cast<std::uint64_t>(k)});
+      }
 
   // A zero-time probe per scenario and planner (in a child, like every run): bad input, such as a
   // dRRT on a tree that is not a decomposition, ends the campaign before it starts.

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <set>
 #include <string>
 
 #include "bench.hpp"
@@ -518,6 +519,13 @@ TEST_F(BenchTest, ShardsPartitionTheRunsAndMergeToTheUnshardedTable) {
   ASSERT_EQ(cli::runBench(options(dir_ / "whole")), 0);
   const auto whole = cli::readRuns((dir_ / "whole" / "runs.csv").string());
   ASSERT_EQ(whole.size(), 3u * 3u + 2u);  // 3 planners x 3 runs, then dRRT x 2
+  // A round is one entry's run k of every planner; rounds are numbered in the order the list has them.
+  std::vector<std::size_t> roundOf;
+  for (std::size_t j = 0; j < whole.size(); ++j) {
+    const bool sameRound = j > 0 && whole[j].run == whole[j - 1].run && whole[j].scenario == whole[j - 1].scenario;
+    roundOf.push_back(j == 0 ? 0 : roundOf.back() + (sameRound ? 0 : 1));
+  }
+  ASSERT_EQ(roundOf.back(), 3u + 2u - 1u);
   std::vector<std::string> shards;
   std::vector<bool> seen(whole.size(), false);
   for (int i = 1; i <= 3; ++i) {
@@ -526,14 +534,20 @@ TEST_F(BenchTest, ShardsPartitionTheRunsAndMergeToTheUnshardedTable) {
     o.shard_count = 3;
     ASSERT_EQ(cli::runBench(o), 0);
     shards.push_back(o.out_dir);
+    std::set<std::string> planners;
     for (const auto& r : cli::readRuns(o.out_dir + "/runs.csv")) {
+      planners.insert(r.planner);
       ASSERT_LT(r.job, whole.size());
       EXPECT_FALSE(seen[r.job]) << "run " << r.job << " in two shards";
       seen[r.job] = true;
-      EXPECT_EQ(static_cast<int>(r.job % 3), i - 1);
+      EXPECT_EQ(static_cast<int>(roundOf.at(r.job) % 3), i - 1) << "shards are dealt whole rounds";
       EXPECT_EQ(r.seed, whole[r.job].seed);
       EXPECT_EQ(r.planner, whole[r.job].planner);
       EXPECT_EQ(r.run, whole[r.job].run);
+    }
+    // Shard 1 holds round 0 (the three planners) and round 3 (dRRT's first run): every planner.
+    if (i == 1) {
+      EXPECT_EQ(planners.size(), 4u);
     }
   }
   for (std::size_t j = 0; j < seen.size(); ++j) EXPECT_TRUE(seen[j]) << "run " << j << " in no shard";
