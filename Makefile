@@ -43,7 +43,7 @@ test-slurm: build
 # Release, past its 120 s limit under ASan once the arm root's share grew), whose IK and steering run
 # there through the task-space unit tests; the forest swap and path-velocity vertex-budget solves; the two vertex-budget tail tests, tens of seconds of 32- and 24-DoF
 # search in Release); the concurrency tests under TSan.
-SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode|PathVelocityDecomposition.SolvesAndChecks|TheThreeRobotForestSwap|TheSeedsThatStuckSolve|RouteWallsAndChildMarginsSolveTheSlowSeeds|FibrationRrtSolvesAnArmAtAWall|GoalPostureSchedules.ReachTheWalls|TheRootAloneSolvesTheCubeSwap
+SLOW_TESTS := StructuralFlatSlow|StructuralUrdf|TheMeshMazeSolves|ReferenceMeshSlow|ViewInBrowser|BuiltInTaskScenarios.*SolvesAndChecks|WithinABudgetThePapersMode|PathVelocityDecomposition.SolvesAndChecks|TheThreeRobotForestSwap|TheSeedsThatStuckSolve|RouteWallsAndChildMarginsSolveTheSlowSeeds|FibrationRrtSolvesAnArmAtAWall|GoalPostureSchedules.ReachTheWalls|TheRootAloneSolvesTheCubeSwap|ARootWhoseSectionSearchFindsNoOrder|TheAirshipStallWithinABudget
 CONCURRENCY_TESTS := TreeStore|Concurrent|Scheduler|Stop\.|Determinism|Parallel|OmplBridge.MotionValidatorMatches|MemoryLimit|VertexLimit|PrioritizedFallback.TwoFreeRunning|FallbackStall.TwoFreeRunning
 # The executables that hold them: the TSan build builds only these (a Debug+TSan build of every test
 # executable took minutes of CI for tests it never runs). The Release suite's

@@ -411,8 +411,8 @@ int main(int argc, char** argv) {
                         "A parallel root unsolved after N of its iterations shares its work with a prioritized chain "
                         "(default 4000; 0: never)");
   solve_cmd->add_option("--fallback-stall", solve.fallback_stall,
-                        "... or once the root has gone N iterations without cutting its goal distance by 1 % "
-                        "(default 500; 0: only --fallback-after)");
+                        "... or once the root has gone N iterations without cutting its goal distance by 1 %, "
+                        "or its section search found no order of its children's paths (default 500; 0: only --fallback-after)");
   solve_cmd->add_flag("--unbudgeted-sections", solve.unbudgeted_sections,
                       "Parallel section search as Alg. 6: whole team checked, run to its end when the node starts "
                       "(tail remedy off)");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -54,23 +55,50 @@ TEST(FallbackStall, AStalledRootStartsTheChainWithinABudgetThePapersModeAndTheIt
   EXPECT_TRUE(engine::checkPath(problem, stalled.path).valid);
 }
 
-// A root that keeps gaining never counts as stalled: with a patience larger than the root's whole
-// search, the run is the run without the trigger, bit for bit at one thread. The iteration-count
-// trigger is out of reach here, so that only the stall trigger could start the chain.
+// A root that keeps gaining never counts as stalled by its patience: a patience larger than the
+// root's whole search gives the run of an unreachable one, bit for bit at one thread. (Both runs
+// have the other trigger, the root's failed section search: multi-disks seed 1's root fails it,
+// and the chain then solves in 824 iterations where the root alone took 27,976.) The
+// iteration-count trigger is out of reach here.
 TEST(FallbackStall, ARootThatSolvesBeforeItsPatienceRunsAsWithoutTheTrigger) {
   const engine::Problem problem = scenario("multi-disks-decomposition");
   engine::PlannerSettings s = oneThread(1);
   s.fallback_after_iterations = std::numeric_limits<std::uint64_t>::max();
-  s.fallback_stall_iterations = 0;
-  const engine::Result off = engine::solve(problem, s);
-  ASSERT_TRUE(off.solved());
-  s.fallback_stall_iterations = off.nodes[0].iterations + 1;
+  s.fallback_stall_iterations = std::numeric_limits<std::uint64_t>::max();
+  const engine::Result unreachable = engine::solve(problem, s);
+  ASSERT_TRUE(unreachable.solved());
+  s.fallback_stall_iterations = unreachable.nodes[0].iterations + 1;
   const engine::Result patient = engine::solve(problem, s);
   ASSERT_TRUE(patient.solved());
-  EXPECT_EQ(patient.iterations, off.iterations);
-  EXPECT_EQ(patient.vertices, off.vertices);
-  EXPECT_EQ(patient.path, off.path);
-  EXPECT_TRUE(patient.fallback_nodes.empty());
+  EXPECT_EQ(patient.iterations, unreachable.iterations);
+  EXPECT_EQ(patient.vertices, unreachable.vertices);
+  EXPECT_EQ(patient.path, unreachable.path);
+  EXPECT_EQ(patient.fallback_nodes.size(), unreachable.fallback_nodes.size());
+}
+
+// airship-coordination-decomposition, seed 4 (docs/DESIGN.md, "Search tails"): the root's parallel
+// section search finds no order of the airships' paths (the upper row parks over the lower row's
+// goals), and the root's goal distance then stays where the search left it. That failure is
+// itself the stall: with both the iteration trigger and the root's patience out of reach, the
+// chain starts from it and solves; with the trigger off (patience 0) no chain is built.
+TEST(FallbackStall, ARootWhoseSectionSearchFindsNoOrderStartsTheChain) {
+  const engine::Problem problem = scenario("airship-coordination-decomposition");
+  engine::PlannerSettings s = oneThread(4);
+  s.unsolved_share = engine::PlannerSettings{}.unsolved_share;
+  s.max_vertices = 3000;  // per tree
+  s.fallback_after_iterations = 1'000'000'000;
+  s.fallback_stall_iterations = 0;
+  const engine::Result off = engine::solve(problem, s);
+  EXPECT_TRUE(off.fallback_nodes.empty());
+  s.fallback_stall_iterations = 1'000'000'000;
+  const engine::Result failed_section = engine::solve(problem, s);
+  ASSERT_FALSE(failed_section.fallback_nodes.empty()) << "the chain never started";
+  ASSERT_TRUE(failed_section.solved()) << engine::toString(failed_section.status);
+  EXPECT_TRUE(failed_section.solved_by_fallback);
+  EXPECT_TRUE(engine::checkPath(problem, failed_section.path).valid);
+  std::printf("seed 4: %llu iterations with the chain from the failed section search; without the chain %s after %llu\n",
+              static_cast<unsigned long long>(failed_section.iterations), engine::toString(off.status),
+              static_cast<unsigned long long>(off.iterations));
 }
 
 // Free-running workers: the root's children hand quanta to the chain while other workers grow

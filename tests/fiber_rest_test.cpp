@@ -166,8 +166,9 @@ namespace {
 
 // Three of forest's robots swapping round the centre pillar, each robot's arm and yaw the fiber
 // over its base disk (tests/data/forest-three-robots.yaml). With the hint the prioritization
-// solves within 400 vertices per tree; without it the same seed ran 39,000 iterations in 30 s
-// without solving, and ended at the vertex limit with 1000 (docs/DESIGN.md, "Search tails").
+// solves within 4096 vertices per tree; without it the same seed ran 39,000 iterations in 30 s
+// without solving, and ended at the vertex limit (docs/DESIGN.md, "Search tails"; the bounds
+// written there as 400 and 1000 were 4096, a store's first chunk, until the bound became exact).
 TEST(FiberRest, TheThreeRobotForestSwapSolvesWithinAVertexBudget) {
   scenarios::LoadOptions options;
   options.data_dir = scenarios::catalogueDir();
@@ -179,7 +180,7 @@ TEST(FiberRest, TheThreeRobotForestSwapSolvesWithinAVertexBudget) {
   s.seed = 2;
   s.time_limit_s = 600;  // the vertex budget decides, not the clock
   s.simplify = false;
-  s.max_vertices = 400;
+  s.max_vertices = 4096;  // the bound this was measured at (a store of 400 used to hold a chunk, 4096)
   const engine::Result r = engine::solve(problem, s);
   ASSERT_TRUE(r.solved()) << engine::toString(r.status);
   EXPECT_TRUE(engine::checkPath(problem, r.path).valid);

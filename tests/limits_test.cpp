@@ -188,6 +188,7 @@ TEST(VertexLimit, EndsTheSolveWithItsStatusAndWhatTheTreeHas) {
     c.settings.max_vertices = 2000;
     const engine::Result r = engine::solve(problem, c.settings);
     ASSERT_EQ(r.status, engine::Status::VertexLimit) << engine::toString(r.status) << " " << r.message;
+    for (const auto& n : r.nodes) EXPECT_LE(n.vertices, 2000u) << n.name << ": the bound is per tree, exact";
     expectWhatTheTreeHas(problem, c, r);
   }
 }

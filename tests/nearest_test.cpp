@@ -129,6 +129,19 @@ TEST(NearestIndex, TiesGoToTheSmallerId) {
   EXPECT_EQ(d, 0.5);
 }
 
+// The bound is the planners' max_vertices, exact: memory comes a chunk (4096 vertices) at a
+// time, and a store of 450 used to take 4096.
+TEST(TreeStore, HoldsExactlyItsBoundThenRefuses) {
+  for (const std::size_t bound : {std::size_t{1}, std::size_t{450}, TreeStore::kChunkSize + 3}) {
+    TreeStore store(2, bound);
+    const double q[2] = {0.5, -0.5};
+    for (std::size_t i = 0; i < bound; ++i) ASSERT_NE(store.add(q, 0), kNoVertex) << "vertex " << i << " of " << bound;
+    EXPECT_EQ(store.add(q, 0), kNoVertex) << "bound " << bound;
+    EXPECT_EQ(store.size(), bound);
+    EXPECT_EQ(store.capacity(), bound);
+  }
+}
+
 TEST(TreeStore, ConcurrentWritersLoseNothingAndReadersSeeOnlyCompleteVertices) {
   // Writers store (k, k, ..., k, writer) for their k-th vertex: a torn read would mix values.
   constexpr int kWriters = 2, kPerWriter = 20000, kSize = 6;

@@ -131,6 +131,29 @@ TEST(PrioritizedFallback, SolvesTheCubeSwapWithinABudgetThePapersModeAndTheRootA
   EXPECT_GT(chain_iterations, 0u);
 }
 
+// The chain's nodes plan the robot they add along the chain below (the prioritized section search,
+// its hinted samples from that robot's own decomposition node) where Alg. 6's straight fiber move
+// fails. airship-coordination-decomposition seed 4, whose root stalls (the test above the
+// stall-trigger tests): within 700 vertices per tree the chain solves with them, and its plain
+// RRT nodes do not.
+TEST(PrioritizedFallback, PrioritizedSectionsSolveTheAirshipStallWithinABudgetTheChainsRrtCannot) {
+  const engine::Problem problem = scenario("airship-coordination-decomposition");
+  engine::PlannerSettings s = oneThread(4);
+  s.max_vertices = 700;  // per tree
+  s.time_limit_s = 600;  // the vertex budget decides, not the clock
+  s.simplify = false;
+  s.prioritized_sections = false;
+  const engine::Result plain = engine::solve(problem, s);
+  EXPECT_EQ(plain.status, engine::Status::VertexLimit) << "plain chain nodes: " << engine::toString(plain.status);
+  s.prioritized_sections = true;
+  const engine::Result prioritized = engine::solve(problem, s);
+  ASSERT_TRUE(prioritized.solved()) << engine::toString(prioritized.status);
+  EXPECT_TRUE(prioritized.solved_by_fallback);
+  EXPECT_TRUE(engine::checkPath(problem, prioritized.path).valid);
+  std::printf("seed 4: %llu iterations with prioritized chain sections; %llu without (vertex limit)\n",
+              static_cast<unsigned long long>(prioritized.iterations), static_cast<unsigned long long>(plain.iterations));
+}
+
 // The frontier's share (settings.unsolved_share): once the cubes' leaves are solved the root is
 // the one unsolved node, and at the paper's weight it gets a fifth of the iterations while its
 // eight solved leaves keep growing. Weighted 16x, the root alone (no prioritized chain) gets the

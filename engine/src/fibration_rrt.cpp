@@ -456,8 +456,11 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     if (!parallel_sections || !parallel_sections->covers(id)) return;
     NodePlanner& planner = planner_of(id);
     ParallelSections::Ended ended;
-    parallel_sections->run(id, planner, ctx, &stop, trace ? &ended : nullptr);
-    if (ended.ended) trace->sectionSearch(id, ended.reached, planner.vertices() - ended.added, ended.seconds);
+    parallel_sections->run(id, planner, ctx, &stop, &ended);
+    if (ended.ended && trace) trace->sectionSearch(id, ended.reached, planner.vertices() - ended.added, ended.seconds);
+    // A root whose section search found no order of its children's paths that reaches the goal
+    // has stalled as far as the chain is concerned: the chain is what plans around such paths.
+    if (ended.ended && !ended.reached && id == 0) root_stall.markStalled();
   };
   // First success below the root only (not in the paper's mode): the root's section path is the
   // result, and vertical-maze plans without a safety margin; its first-success path of seed 1
@@ -634,12 +637,13 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
     PrioritizedFallback* fallback = id == 0 ? fallbackFor(planner) : nullptr;
     const bool solved_child = id != 0 && settings.fallback_shares_children && tree.node(id).parent == 0 && planner.solved();
     if (solved_child) fallback = fallback_ptr.load(std::memory_order_acquire);
-    // A stalled root builds the chain and its solved children share their quanta with it; the
-    // root's own quanta only after fallback_after_iterations (a root that stalls for a while may
-    // still solve by itself: multi-disks did, 2-4x later when the chain took half its quanta).
-    const bool share = fallback && (solved_child ? fallback->takeChildQuantum()
-                                                 : planner.iterations() >= settings.fallback_after_iterations &&
-                                                       fallback->takeQuantum());
+    // A stalled root (or one past fallback_after_iterations) builds the chain, and it and its
+    // solved children each hand every other quantum to it. (The root's own quanta used to wait
+    // for fallback_after_iterations: multi-disks' root, which stalls for a while and then solves
+    // by itself, took 2-4x longer when a chain of plain RRT nodes took half its quanta; the
+    // chain's nodes now plan their new robot along the chain below, and the wait cost the
+    // airships' stalled seeds more than it saved.)
+    const bool share = fallback && (solved_child ? fallback->takeChildQuantum() : fallback->takeQuantum());
     if (share) {
       fallback->quantum(rng, w.ctx, w.scratch, stop);
       if (trace) trace->quantumDone(id);

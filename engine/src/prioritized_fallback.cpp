@@ -4,6 +4,7 @@
 #include <set>
 
 #include "fibration_rrt.hpp"
+#include "prioritized_section.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"
 
@@ -23,10 +24,14 @@ class ChainSampler final : public NodeSampler {
 
   void sample(spaces::Rng& rng, double* out, double* scratch) const override {
     base_.sample(rng, out, scratch);
-    if (rng.uniform01() < hint_) {
-      base_.sampleChild(fiber_source_, rng, scratch);
-      for (std::size_t i = 0; i < fiber_axes_.size(); ++i) out[fiber_axes_[i]] = scratch[i];
-    }
+    if (rng.uniform01() < hint_) sampleFiber(rng, out, scratch);
+  }
+
+  /// Overwrites the fiber's coordinates of `out` with a restricted sample of the fiber's own
+  /// decomposition node (near its paths or its tree).
+  void sampleFiber(spaces::Rng& rng, double* out, double* scratch) const {
+    base_.sampleChild(fiber_source_, rng, scratch);
+    for (std::size_t i = 0; i < fiber_axes_.size(); ++i) out[fiber_axes_[i]] = scratch[i];
   }
 
  private:
@@ -73,6 +78,7 @@ PrioritizedFallback::PrioritizedFallback(const Problem& problem, const Fibration
 
   // Built leaf-side first: each node's sampler points at the planner below it.
   owned_.resize(static_cast<std::size_t>(k - 1));
+  prioritized_.resize(static_cast<std::size_t>(k - 1));
   for (int j = k - 2; j >= 0; --j) {
     const FibrationNode& node = chain_.node(j);
     NodeSetup setup;
@@ -101,9 +107,17 @@ PrioritizedFallback::PrioritizedFallback(const Problem& problem, const Fibration
     std::vector<int> fiber_axes;
     for (int a : tree.node(source).root_axes)
       fiber_axes.push_back(static_cast<int>(std::find(node.root_axes.begin(), node.root_axes.end(), a) - node.root_axes.begin()));
-    setup.sampler = std::make_shared<ChainSampler>(chain_, j, base, *planners[static_cast<std::size_t>(source)],
-                                                   std::move(fiber_axes), settings);
+    auto sampler = std::make_shared<ChainSampler>(chain_, j, base, *planners[static_cast<std::size_t>(source)],
+                                                  std::move(fiber_axes), settings);
+    setup.sampler = sampler;
     owned_[static_cast<std::size_t>(j)] = std::make_unique<NodePlanner>(std::move(setup));
+    if (settings.prioritized_sections && PrioritizedSection::applies(chain_, j)) {
+      auto p = std::make_unique<Prioritized>();
+      p->new_robot_hint = [sampler](spaces::Rng& rng, double* state, double* scratch) {
+        sampler->sampleFiber(rng, state, scratch);
+      };
+      prioritized_[static_cast<std::size_t>(j)] = std::move(p);
+    }
   }
 
   std::vector<scheduler::WorkItem> items;
@@ -161,6 +175,10 @@ void PrioritizedFallback::quantum(spaces::Rng& rng, collision::CollisionContext&
     SectionSearch{chain_, j, p, {&planner(j + 1)}, settings_, own, ctx, &stop}.run();
     noteSolved(j, stop);
   }
+  if (j != leaf && section_search_) {
+    prioritizedSection(j, own, ctx, stop);
+    noteSolved(j, stop);
+  }
   if (j != 0 || !p.solved()) {
     const std::uint64_t checks = ctx.state_checks, distances = scratch.distance_evaluations;
     const auto started_at = std::chrono::steady_clock::now();
@@ -175,6 +193,33 @@ void PrioritizedFallback::quantum(spaces::Rng& rng, collision::CollisionContext&
   }
   sched_->setVertexCount(j, p.vertices());
   noteSolved(j, stop);
+}
+
+void PrioritizedFallback::prioritizedSection(int j, spaces::Rng& rng, collision::CollisionContext& ctx,
+                                            scheduler::StopToken& stop) {
+  Prioritized* state = prioritized_[static_cast<std::size_t>(j)].get();
+  if (!state) return;
+  NodePlanner& p = planner(j);
+  const NodePlanner& child = planner(j + 1);
+  const std::size_t paths = child.publishedPaths();
+  // The rule of the tree's own nodes (fibration_rrt.cpp): up to one run per worker at a time,
+  // each over the next published path of the chain node below, and a fresh run only while the
+  // failed ones spent at most 4x the node's own RRT work.
+  if (p.solved() || paths == 0 || state->spent.load() > 4 * p.ownSearchWork()) return;
+  if (state->running.fetch_add(1) >= settings_.threads) {
+    state->running.fetch_sub(1);
+    return;
+  }
+  const std::uint64_t run = state->runs.fetch_add(1);
+  PrioritizedSectionSettings s;
+  s.iterations = settings_.prioritized_section_iterations;
+  s.hint = settings_.prioritized_section_hint;
+  PrioritizedSection search{{chain_, j, p, child, ctx, &stop}, rng, s};
+  search.base_path = child.publishedPath(run % paths);
+  search.new_robot_hint = state->new_robot_hint;
+  const std::uint64_t links = ctx.link_checks;
+  if (!search.run()) state->spent.fetch_add(ctx.link_checks - links);
+  state->running.fetch_sub(1);
 }
 
 std::vector<NodeStats> PrioritizedFallback::stats() const {

@@ -10,12 +10,16 @@
 // keeps the chain as complete as the paper's prioritization tree. A sequential fibration lets the
 // robot it adds move anywhere while the ones below follow their plan, which is what a swap (one
 // robot's goal is another's start) needs and what no robot order of the parallel section search
-// or restriction around the leaf paths gives. The first root to solve, either one, ends the solve.
+// or restriction around the leaf paths gives. Where Alg. 6's sequential section of a chain node
+// fails, the node runs the prioritized section search (the added robot planned along the chain
+// below, its hinted samples drawn from its own decomposition node), as the tree's own sequential
+// nodes do. The first root to solve, either one, ends the solve.
 //
 // Threading: quantum() is called by any worker at once (each with its own Rng and context); the
 // planners are the lock-free NodePlanners, the chain's scheduler is the thread-safe Scheduler.
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -63,10 +67,21 @@ class PrioritizedFallback {
  private:
   NodePlanner& planner(int j) const;
   void noteSolved(int j, scheduler::StopToken& stop);
+  /// A run of the prioritized section search on chain node j, within its rule.
+  void prioritizedSection(int j, spaces::Rng& rng, collision::CollisionContext& ctx, scheduler::StopToken& stop);
+
+  /// A chain node's prioritized section runs (prioritized_section.hpp): the new robot is the
+  /// decomposition child the node adds, and its hinted samples come from that child's own plan.
+  struct Prioritized {
+    std::function<void(spaces::Rng&, double*, double*)> new_robot_hint;
+    std::atomic<int> running{0};
+    std::atomic<std::uint64_t> runs{0}, spent{0};
+  };
 
   FibrationTree chain_;
   const NodePlanner* shared_leaf_;
   std::vector<std::unique_ptr<NodePlanner>> owned_;  ///< chain nodes 0..k-2
+  std::vector<std::unique_ptr<Prioritized>> prioritized_;  ///< per owned node; null where it does not apply
   std::unique_ptr<scheduler::Scheduler> sched_;
   std::unique_ptr<scheduler::QuantumSizer> sizer_;
   const PlannerSettings& settings_;

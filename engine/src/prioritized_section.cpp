@@ -91,7 +91,7 @@ bool PrioritizedSection::run() {
   freeOf(start.data(), frees.data());
   std::vector<double> goal_free(fsize), sample_free(fsize), to_free(fsize), step_free(fsize), from_free(fsize);
   freeOf(goal.data(), goal_free.data());
-  std::vector<double> toward(size), scratch(size);
+  std::vector<double> toward(size), scratch(size), hint_scratch(new_robot_hint ? size : 0);
   std::vector<std::vector<double>> chain;
   std::vector<double> chain_s;
   for (std::uint64_t it = 0; it < settings.iterations; ++it) {
@@ -104,10 +104,12 @@ bool PrioritizedSection::run() {
     } else {
       s = rng.uniform01();
       if (rng.uniform01() < settings.hint) {
-        // Near the child's values at s (its lift), the rest near the start-goal segment.
+        // Near the child's values at s (its lift), the rest near the start-goal segment or the
+        // new robots' own plan.
         baseAt(s);
         space.interpolate(start.data(), goal.data(), s, toward.data());
         tree.insert(child_id, child_state.data(), toward.data());
+        if (new_robot_hint) new_robot_hint(rng, toward.data(), hint_scratch.data());
         space.sampleUniformNear(rng, toward.data(), settings.hint_radius, scratch.data());
       } else {
         space.sampleUniform(rng, scratch.data());

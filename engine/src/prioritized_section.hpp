@@ -22,6 +22,7 @@
 // Threading: run() on one thread with its own context; the node's tree may grow concurrently
 // (NodePlanner::addCheckedState is the lock-free insert).
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "fibtree/engine/fibration_tree.hpp"
@@ -42,6 +43,11 @@ struct PrioritizedSection : SectionInputs {
   PrioritizedSectionSettings settings = {};
   /// The child's path to follow (one of its published paths); null: its first.
   const PathSnapshot* base_path = nullptr;
+  /// Where the new robots have a plan of their own that the child does not hold (a prioritized
+  /// chain over a decomposition: the robot's own node), the hinted samples draw their values from
+  /// it instead of the start-goal segment: called with a node state, it overwrites the new
+  /// robots' coordinates (`scratch` holds a node state). Called on the search's thread.
+  std::function<void(spaces::Rng&, double* state, double* scratch)> new_robot_hint = nullptr;
 
   /// Robots of `node` planned anew: those with a fiber coordinate, and those the child does not
   /// hold as they are (the same model on the same coordinates). One flag per robot.

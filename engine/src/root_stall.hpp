@@ -39,6 +39,11 @@ class RootStallWatch {
     if (root.iterations() >= gained_at_ + patience_) stalled_.store(true, std::memory_order_relaxed);
   }
 
+  /// Counts the root as stalled now (its section search found no order of its children's paths).
+  void markStalled() {
+    if (patience_ > 0) stalled_.store(true, std::memory_order_relaxed);
+  }
+
   bool stalled() const { return stalled_.load(std::memory_order_relaxed); }
   double bestGoalDistance() const {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -23,7 +23,7 @@ TreeStore::TreeStore(int state_size, std::size_t max_vertices) : state_size_(sta
   if (max_vertices < 1) throw std::invalid_argument("TreeStore: capacity must be >= 1");
   max_vertices = std::min<std::size_t>(max_vertices, kNoVertex - 1);
   chunk_count_ = (max_vertices + kChunkSize - 1) / kChunkSize;
-  capacity_ = chunk_count_ * kChunkSize;
+  capacity_ = max_vertices;
   chunks_.reset(new std::atomic<Chunk*>[chunk_count_]);
   for (std::size_t i = 0; i < chunk_count_; ++i) chunks_[i].store(nullptr, std::memory_order_relaxed);
   chunks_[0].store(new Chunk(state_size_), std::memory_order_release);

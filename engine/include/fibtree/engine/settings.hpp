@@ -150,8 +150,10 @@ struct PlannerSettings {
 
   // Stalled-root trigger of the prioritized fallback chain (issue 13; docs/DESIGN.md "Search
   // tails"): the chain also starts once the root has run this many iterations without bringing
-  // its best goal distance down by 1 %, before `fallback_after_iterations` (where iterations cost
-  // milliseconds that count came late or never). 0: only the iteration count starts the chain.
+  // its best goal distance down by 1 %, or once its parallel section search has tried every order
+  // of its children's paths without reaching the goal, before `fallback_after_iterations` (where
+  // iterations cost milliseconds that count came late or never). 0: only the iteration count
+  // starts the chain.
   std::uint64_t fallback_stall_iterations = 500;
   /// Once the chain runs, solved children of the root also hand every other quantum to it (they
   /// keep growing with the other half, which restriction sampling's completeness needs).

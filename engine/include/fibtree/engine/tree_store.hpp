@@ -29,7 +29,8 @@ class TreeStore {
   static constexpr int kChunkBits = 12;  ///< 4096 vertices per chunk
   static constexpr std::size_t kChunkSize = std::size_t{1} << kChunkBits;
 
-  /// `state_size` doubles per vertex; at most `max_vertices` vertices (rounded up to a chunk).
+  /// `state_size` doubles per vertex; at most `max_vertices` vertices (memory is claimed a chunk
+  /// at a time, but the bound is exact: it is the planners' max_vertices).
   explicit TreeStore(int state_size, std::size_t max_vertices = std::size_t{1} << 24);
   ~TreeStore();
   TreeStore(const TreeStore&) = delete;
