@@ -95,7 +95,9 @@ TEST(PrioritizedSection, PlansTheNewRobotAlongTheBasePathWhereTheStraightFiberMo
   bool right_gap = false, left_gap = false;
   for (std::size_t k = 0; k < path.size(); ++k) {
     EXPECT_NEAR(path[k][1], 3.2, 1e-9);
-    if (k > 0) EXPECT_GE(path[k][0], path[k - 1][0] - 1e-9) << "A went back at state " << k;
+    if (k > 0) {
+      EXPECT_GE(path[k][0], path[k - 1][0] - 1e-9) << "A went back at state " << k;
+    }
     right_gap = right_gap || (path[k][3] > -1.2 && path[k][3] < -0.8 && path[k][2] > 3.5);
     left_gap = left_gap || (path[k][3] > 0.8 && path[k][3] < 1.2 && path[k][2] < -3.5);
   }
