@@ -446,6 +446,25 @@ TEST(BenchCampaign, ReadsTheProjectsTinyCampaign) {
   EXPECT_TRUE(fs::exists(c.entries[0].scenario_file));
 }
 
+// The task-space campaign of docs/BENCHMARKS.md: the paper's set 03 (limits, runs, planners) on
+// the built-in scenarios, found from the campaign's folder without --data-dir.
+TEST(BenchCampaign, ReadsTheTaskSpaceCampaignOnTheBuiltInScenarios) {
+  const cli::Campaign c = cli::readCampaign((fs::path(FIBTREE_SOURCE_DIR) / "perf/campaigns/taskspace.yaml").string());
+  ASSERT_EQ(c.entries.size(), 4u);
+  const char* stems[] = {"vertical-maze", "fixed-on-wall", "mobile-manipulators", "path-velocity-decomposition"};
+  const double limits[] = {720, 7200, 1800, 1800};
+  for (std::size_t i = 0; i < 4; ++i) {
+    SCOPED_TRACE(stems[i]);
+    EXPECT_EQ(fs::path(c.entries[i].scenario_file).stem().string(), stems[i]);
+    EXPECT_TRUE(fs::exists(c.entries[i].scenario_file));
+    EXPECT_EQ(c.entries[i].runs, 10);
+    EXPECT_DOUBLE_EQ(c.entries[i].time_limit_s, limits[i]);
+    ASSERT_EQ(c.entries[i].planners.size(), 2u);
+    EXPECT_EQ(c.entries[i].planners[0].fibtree, "fibration-rrt");
+    EXPECT_EQ(c.entries[i].planners[1].fibtree, "task-rrt");
+  }
+}
+
 TEST(BenchCampaign, MapsEveryPlannerNameOfTheAuthors) {
   EXPECT_EQ(cli::fibtreePlannerFor("LBTRRT"), "ompl-lbtrrt");
   EXPECT_EQ(cli::fibtreePlannerFor("FMT"), "ompl-fmt");
