@@ -475,45 +475,18 @@ void runFibrationRrt(const Problem& problem, const FibrationTree& tree, const Pl
   std::vector<char> prioritized_applies(n, 0);
   if (settings.prioritized_sections && !settings.paper_defaults)
     for (int i = 0; i < n; ++i) prioritized_applies[i] = PrioritizedSection::applies(tree, i);
-  auto prioritizedSettings = [&] {
-    PrioritizedSectionSettings s;
-    s.iterations = settings.prioritized_section_iterations;
-    s.hint = settings.prioritized_section_hint;
-    return s;
-  };
   // Where Alg. 6's sequential section failed (it moves the fiber straight), the node's new robots
-  // are planned along the child's path (prioritized_section.hpp), in runs of a fixed budget: up to
-  // one per worker at a time (independent runs, the first to reach the goal solves the node), each
-  // over the next of the child's published paths, and a fresh run only while the failed ones have
-  // spent at most 4x the node's own RRT work in link checks (the RRT keeps a fifth: a base path
-  // the new robots cannot follow at all is left to the node's restriction sampling).
-  std::vector<std::atomic<int>> prioritized_running(n);
-  std::vector<std::atomic<std::uint64_t>> prioritized_spent(n), prioritized_runs(n);
-  for (int i = 0; i < n; ++i) {
-    prioritized_running[i].store(0);
-    prioritized_spent[i].store(0);
-    prioritized_runs[i].store(0);
-  }
+  // are planned along the child's path (prioritized_section.hpp), by PrioritizedRuns' rule.
+  std::vector<PrioritizedRuns> prioritized_runs(n);
   auto prioritizedSection = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     if (!prioritized_applies[id] || !started[id].load()) return;
     NodePlanner& planner = planner_of(id);
-    const NodePlanner& child = *planners[tree.node(id).children[0]];
-    const std::size_t paths = child.publishedPaths();
-    if (planner.solved() || paths == 0 || prioritized_spent[id].load() > 4 * planner.ownSearchWork()) return;
-    if (prioritized_running[id].fetch_add(1) >= settings.threads) {
-      prioritized_running[id].fetch_sub(1);
-      return;
-    }
-    const std::uint64_t run = prioritized_runs[id].fetch_add(1);
     const std::size_t before = planner.vertices();
-    const auto started_at = Clock::now();
-    PrioritizedSection search{{tree, id, planner, child, ctx, &stop}, rng, prioritizedSettings()};
-    search.base_path = child.publishedPath(run % paths);
-    const std::uint64_t links = ctx.link_checks;
-    const bool reached = search.run();
-    if (!reached) prioritized_spent[id].fetch_add(ctx.link_checks - links);
-    prioritized_running[id].fetch_sub(1);
-    if (trace) trace->sectionSearch(id, reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
+    const auto started_at = trace ? Clock::now() : Clock::time_point{};
+    const std::optional<bool> reached =
+        prioritized_runs[id].tryRun({tree, id, planner, *planners[tree.node(id).children[0]], ctx, &stop}, rng, settings);
+    if (reached && trace)
+      trace->sectionSearch(id, *reached, before, std::chrono::duration<double>(Clock::now() - started_at).count());
   };
   auto sectionSearch = [&](int id, spaces::Rng& rng, collision::CollisionContext& ctx) {
     // A node over task-space arms (not itself partial) has no generic section search: its

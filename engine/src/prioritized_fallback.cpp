@@ -4,7 +4,6 @@
 #include <set>
 
 #include "fibration_rrt.hpp"
-#include "prioritized_section.hpp"
 #include "restriction.hpp"
 #include "section_search.hpp"
 
@@ -198,28 +197,7 @@ void PrioritizedFallback::quantum(spaces::Rng& rng, collision::CollisionContext&
 void PrioritizedFallback::prioritizedSection(int j, spaces::Rng& rng, collision::CollisionContext& ctx,
                                             scheduler::StopToken& stop) {
   Prioritized* state = prioritized_[static_cast<std::size_t>(j)].get();
-  if (!state) return;
-  NodePlanner& p = planner(j);
-  const NodePlanner& child = planner(j + 1);
-  const std::size_t paths = child.publishedPaths();
-  // The rule of the tree's own nodes (fibration_rrt.cpp): up to one run per worker at a time,
-  // each over the next published path of the chain node below, and a fresh run only while the
-  // failed ones spent at most 4x the node's own RRT work.
-  if (p.solved() || paths == 0 || state->spent.load() > 4 * p.ownSearchWork()) return;
-  if (state->running.fetch_add(1) >= settings_.threads) {
-    state->running.fetch_sub(1);
-    return;
-  }
-  const std::uint64_t run = state->runs.fetch_add(1);
-  PrioritizedSectionSettings s;
-  s.iterations = settings_.prioritized_section_iterations;
-  s.hint = settings_.prioritized_section_hint;
-  PrioritizedSection search{{chain_, j, p, child, ctx, &stop}, rng, s};
-  search.base_path = child.publishedPath(run % paths);
-  search.new_robot_hint = state->new_robot_hint;
-  const std::uint64_t links = ctx.link_checks;
-  if (!search.run()) state->spent.fetch_add(ctx.link_checks - links);
-  state->running.fetch_sub(1);
+  if (state) state->runs.tryRun({chain_, j, planner(j), planner(j + 1), ctx, &stop}, rng, settings_, state->new_robot_hint);
 }
 
 std::vector<NodeStats> PrioritizedFallback::stats() const {

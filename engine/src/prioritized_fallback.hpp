@@ -30,6 +30,7 @@
 #include "fibtree/scheduler/scheduler.hpp"
 #include "fibtree/scheduler/stop_token.hpp"
 #include "node_planner.hpp"
+#include "prioritized_section.hpp"
 #include "solve_context.hpp"
 
 namespace fibtree::engine::detail {
@@ -67,15 +68,14 @@ class PrioritizedFallback {
  private:
   NodePlanner& planner(int j) const;
   void noteSolved(int j, scheduler::StopToken& stop);
-  /// A run of the prioritized section search on chain node j, within its rule.
+  /// A run of the prioritized section search on chain node j, if PrioritizedRuns' rule allows one.
   void prioritizedSection(int j, spaces::Rng& rng, collision::CollisionContext& ctx, scheduler::StopToken& stop);
 
   /// A chain node's prioritized section runs (prioritized_section.hpp): the new robot is the
   /// decomposition child the node adds, and its hinted samples come from that child's own plan.
   struct Prioritized {
     std::function<void(spaces::Rng&, double*, double*)> new_robot_hint;
-    std::atomic<int> running{0};
-    std::atomic<std::uint64_t> runs{0}, spent{0};
+    PrioritizedRuns runs;
   };
 
   FibrationTree chain_;

@@ -171,4 +171,26 @@ bool PrioritizedSection::run() {
   return planner.solved();
 }
 
+std::optional<bool> PrioritizedRuns::tryRun(const SectionInputs& inputs, spaces::Rng& rng, const PlannerSettings& settings,
+                                            const std::function<void(spaces::Rng&, double*, double*)>& new_robot_hint) {
+  const std::size_t paths = inputs.child.publishedPaths();
+  if (inputs.planner.solved() || paths == 0 || spent_.load() > 4 * inputs.planner.ownSearchWork()) return std::nullopt;
+  if (running_.fetch_add(1) >= settings.threads) {
+    running_.fetch_sub(1);
+    return std::nullopt;
+  }
+  const std::uint64_t run = runs_.fetch_add(1);
+  PrioritizedSectionSettings s;
+  s.iterations = settings.prioritized_section_iterations;
+  s.hint = settings.prioritized_section_hint;
+  PrioritizedSection search{inputs, rng, s};
+  search.base_path = inputs.child.publishedPath(run % paths);
+  search.new_robot_hint = new_robot_hint;
+  const std::uint64_t links = inputs.ctx.link_checks;
+  const bool reached = search.run();
+  if (!reached) spent_.fetch_add(inputs.ctx.link_checks - links);
+  running_.fetch_sub(1);
+  return reached;
+}
+
 }  // namespace fibtree::engine::detail

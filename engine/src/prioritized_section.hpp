@@ -21,11 +21,14 @@
 //
 // Threading: run() on one thread with its own context; the node's tree may grow concurrently
 // (NodePlanner::addCheckedState is the lock-free insert).
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "fibtree/engine/fibration_tree.hpp"
+#include "fibtree/engine/settings.hpp"
 #include "node_planner.hpp"
 #include "section_inputs.hpp"
 
@@ -62,6 +65,25 @@ struct PrioritizedSection : SectionInputs {
 
   /// Iterations the last run() spent (set by run()).
   std::uint64_t iterations_run = 0;
+};
+
+/// When a node runs the search, the one rule for the tree's own sequential nodes and the
+/// prioritized chain's: in runs of a fixed budget, up to one per worker at a time (independent
+/// runs; the first to reach the goal solves the node), each over the next of the child's published
+/// paths, and a fresh run only while the failed ones have spent at most 4x the node's own RRT
+/// work in link checks (the RRT keeps a fifth: a base path the new robots cannot follow at all is
+/// left to the node's restriction sampling).
+/// Threading: tryRun() from any worker at once; one object per node.
+class PrioritizedRuns {
+ public:
+  /// One run on `inputs.planner` over the child's next published path, if the rule allows one
+  /// now; whether it reached the node's goal, or nothing when no run was due.
+  std::optional<bool> tryRun(const SectionInputs& inputs, spaces::Rng& rng, const PlannerSettings& settings,
+                             const std::function<void(spaces::Rng&, double*, double*)>& new_robot_hint = nullptr);
+
+ private:
+  std::atomic<int> running_{0};
+  std::atomic<std::uint64_t> runs_{0}, spent_{0};  ///< runs begun; link checks of the failed ones
 };
 
 }  // namespace fibtree::engine::detail
